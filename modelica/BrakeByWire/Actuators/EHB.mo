@@ -1,0 +1,84 @@
+within BrakeByWire.Actuators;
+model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
+  parameter Real V_cyl(unit="m3", min=1.6e-5, max=1.28e-4) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
+  parameter Real S_b(unit="m2", min=1e-7, max=4e-7) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
+  parameter Real S_p(unit="m2", min=6.38e-4, max=1.02e-2) = 1.6e-3 "Piston area (Table 1 initial)";
+  parameter Real m_p(unit="kg", min=0.5, max=2) = 1.973 "Piston and pad mass (Table 1 initial)";
+  parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 4.3e7 "Caliper stiffness (Table 1 initial)";
+  parameter Real S_d(unit="m2", min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)";
+  parameter Real P_in(unit="Pa", min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)";
+  parameter Real C_d(unit="1", min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)";
+  parameter Real rho(unit="kg/m3", min=0) = 850 "Brake fluid density (estimate: hydraulic oil default)";
+  parameter Real beta_hf(unit="Pa", min=0) = 1.4e9 "Bulk modulus of the brake fluid (estimate)";
+  parameter Real b_p(unit="N.s/m", min=0) = 2e3 "Pad damping (estimate: damping ratio about 0.1 on K_cal)";
+  parameter Real x_0(unit="m", min=0) = 0.15e-3 "Caliper clearance (estimate: as the EMB)";
+  parameter Real dp_smooth(unit="Pa", min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)";
+
+  BrakeByWire.Interfaces.RealInput u_b(unit="1", min=0, max=1) "Build valve duty ratio (0 closed .. 1 open)"
+    annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
+  BrakeByWire.Interfaces.RealInput u_d(unit="1", min=0, max=1) "Dump valve duty ratio (0 closed .. 1 open)"
+    annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
+  BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp force K_cal max(x_cal - x_0, 0)"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Valve losses, Eqs 25a + 25b"
+    annotation (Placement(transformation(extent={{100,20},{120,40}})));
+  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true) "Energy used, the integral of P_usage"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  BrakeByWire.Interfaces.RealOutput P_cyl(unit="Pa") "Cylinder pressure (measured), Eq 4"
+    annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
+
+  BrakeByWire.BondGraph.Sources.Se supply(e0=P_in) "High-pressure supply P_in"
+    annotation (Placement(transformation(extent={{-90,30},{-70,50}})));
+  BrakeByWire.BondGraph.Junctions.J1 buildLine(nIn=1, nOut=2) "Build line: common flow through the build valve"
+    annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
+  BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice buildValve(C_d=C_d, S=S_b, rho=rho, dp_smooth=dp_smooth) "Build valve"
+    annotation (Placement(transformation(extent={{-60,60},{-40,80}})));
+  BrakeByWire.BondGraph.Junctions.J0 cylinder(n=4) "Cylinder chamber: common pressure P_cyl"
+    annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+  BrakeByWire.BondGraph.Elements.C fluid(c=V_cyl/beta_hf) "Fluid compliance V_cyl/beta_hf"
+    annotation (Placement(transformation(extent={{-30,20},{-10,40}})));
+  BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice dumpValve(C_d=C_d, S=S_d, rho=rho, dp_smooth=dp_smooth) "Dump valve to the tank (0 Pa gauge)"
+    annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
+  BrakeByWire.BondGraph.Elements.TF piston(m=1/S_p) "Piston: pad speed per volume flow, 1/S_p"
+    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  BrakeByWire.BondGraph.Junctions.J1 pad(nIn=1, nOut=3) "Pad: common speed"
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  BrakeByWire.BondGraph.Elements.I padMass(i=m_p) "Piston and pad mass m_p"
+    annotation (Placement(transformation(extent={{30,20},{50,40}})));
+  BrakeByWire.BondGraph.Elements.R padDamping(r=b_p) "Pad damping b_p"
+    annotation (Placement(transformation(extent={{30,-40},{50,-20}})));
+  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper stiffness K_cal with clearance x_0"
+    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+
+  Real P_source(unit="W") = supply.power "Power delivered by the supply";
+  Real P_loss(unit="W") = buildValve.lossPower + dumpValve.lossPower + padDamping.lossPower "Power dissipated by all dissipative elements";
+  Real E_stored(unit="J") = fluid.energy + padMass.energy + caliper.energy "Energy held by all storage elements";
+equation
+  connect(u_b, buildValve.u);
+  connect(u_d, dumpValve.u);
+  connect(supply.port, buildLine.portsIn[1]);
+  connect(buildLine.portsOut[1], buildValve.port);
+  connect(buildLine.portsOut[2], cylinder.ports[1]);
+  connect(cylinder.ports[2], fluid.port);
+  connect(cylinder.ports[3], dumpValve.port);
+  connect(cylinder.ports[4], piston.port_a);
+  connect(piston.port_b, pad.portsIn[1]);
+  connect(pad.portsOut[1], padMass.port);
+  connect(pad.portsOut[2], padDamping.port);
+  connect(pad.portsOut[3], caliper.port);
+  F_cl = caliper.F;
+  P_cyl = cylinder.e;
+  P_usage = buildValve.lossPower + dumpValve.lossPower;
+  der(E_usage) = P_usage;
+  annotation (
+    Documentation(info="<html>
+<p>A supply at P_in feeds the cylinder chamber through the build valve; the dump valve drains it to the tank
+(Figure 1a, Figure 2a). The chamber pressure acts on the piston (area S_p), which moves the pad against damping
+and the caliper stiffness. States: fluid volume q_cyl (P_cyl = beta_hf/V_cyl q_cyl, Eq 4), pad momentum p_p,
+pad travel x_cal (Eqs 1-3), and E_usage.</p>
+<p>P_usage is the valve loss of Eqs 25a-25b. The orifice law is regularized so that the flow can reverse
+(errata to Eq 1). The clamp force is K_cal max(x_cal - x_0, 0), the spring term of Eq 2.</p>
+<p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
+    Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={255,235,230}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,30},{90,-30}}, textString="EHB")}));
+end EHB;

@@ -1,0 +1,95 @@
+within BrakeByWire.Actuators;
+model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
+  parameter Real L_m(unit="H", min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
+  parameter Real R_m(unit="Ohm", min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
+  parameter Real J_m(unit="kg.m2", min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
+  parameter Real D_m(unit="N.m.s/rad", min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
+  parameter Real N_s(unit="m/rad", min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
+  parameter Real N_p(unit="1", min=6/266, max=18/266) = 4.17e-2 "Gear reduction (Table 1 initial N_p; 1/24 in the first author's model)";
+  parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
+  parameter Real K_t(unit="N.m/A", min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
+  parameter Real alpha(unit="rad", displayUnit="deg", min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
+  parameter Real m_w(unit="kg", min=0.1, max=0.5) = 0.3 "Wedge mass (Table 1 initial)";
+  parameter Real x_0(unit="m", min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)";
+  parameter Real mu_cal(unit="1", min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)";
+  parameter Real K_ax(unit="N/m", min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)";
+  parameter Real D_ax(unit="N.s/m", min=0) = 9.3279e-5 "Axial damping of the shaft (first author's model)";
+  parameter Real sigma_0(unit="N.m/rad", min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
+  parameter Real sigma_1(unit="N.m.s/rad", min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
+  parameter Real sigma_2(unit="N.m.s/rad", min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)";
+  parameter Real omega_s(unit="rad/s", min=0) = 0.5 "LuGre Stribeck speed (estimate)";
+  parameter Real j(unit="1", min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)";
+  parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)";
+  parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)";
+  parameter Real tau_s(unit="N.m", min=0) = 0.0379 "Static friction torque at no load (first author's model)";
+
+  BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
+    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+  BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp (normal) force K_cal X_w tan(alpha)"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
+    annotation (Placement(transformation(extent={{100,20},{120,40}})));
+  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true) "Electrical energy drawn, the integral of P_usage"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
+    annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
+  BrakeByWire.Interfaces.RealOutput omega_m(unit="rad/s") "Motor speed (measured)"
+    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+
+  BrakeByWire.Actuators.Components.MotorDrive drive(L_m=L_m, R_m=R_m, J_m=J_m, D_m=D_m, N=N_s*N_p, K_t=K_t,
+    sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2, omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s)
+    "Motor, drive train and screw"
+    annotation (Placement(transformation(extent={{-90,-20},{-50,20}})));
+  BrakeByWire.BondGraph.Junctions.J0 shaftEnd(n=3) "Shaft end: common axial force F_m (Eq 9c)"
+    annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+  BrakeByWire.BondGraph.Junctions.J1 shaftCompliance(nIn=1, nOut=2) "Axial deflection rate of the shaft, dq_ax/dt (Eq 9b)"
+    annotation (Placement(transformation(extent={{-40,-40},{-20,-20}})));
+  BrakeByWire.BondGraph.Elements.C shaftStiffness(c=1/K_ax) "Axial shaft stiffness K_ax"
+    annotation (Placement(transformation(extent={{-40,-70},{-20,-50}})));
+  BrakeByWire.BondGraph.Elements.R shaftDamping(r=D_ax) "Axial shaft damping D_ax"
+    annotation (Placement(transformation(extent={{-10,-70},{10,-50}})));
+  BrakeByWire.BondGraph.Elements.TF incline(m=cos(alpha)) "Shaft along the incline to wedge travel: V_w = cos(alpha) * shaft speed"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  BrakeByWire.BondGraph.Junctions.J1 wedgeTravel(nIn=1, nOut=2) "Wedge travel: common speed V_w"
+    annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+  BrakeByWire.BondGraph.Elements.I wedgeMass(i=m_w*(1 + tan(alpha)^2)) "Wedge inertia on its travel and normal motion, m_w (1 + tan^2 alpha)"
+    annotation (Placement(transformation(extent={{20,20},{40,40}})));
+  BrakeByWire.BondGraph.Nonlinear.Wedge wedge(alpha=alpha, mu_cal=mu_cal) "Self-reinforcing wedge"
+    annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper and pad stiffness K_cal (normal direction)"
+    annotation (Placement(transformation(extent={{80,-40},{100,-20}})));
+
+  Real X_w(unit="m") = caliper.x/tan(alpha) "Wedge travel";
+  Real F_B(unit="N") = wedge.F_B "Braking (friction) force on the disc, Eq 9g";
+  Real P_source(unit="W") = drive.supply.power + wedge.discPower "Power delivered by all sources (supply and disc friction)";
+  Real P_loss(unit="W") = drive.P_loss + shaftDamping.lossPower "Power dissipated by all dissipative elements";
+  Real E_stored(unit="J") = drive.E_stored + shaftStiffness.energy + wedgeMass.energy + caliper.energy "Energy held by all storage elements";
+equation
+  connect(V_in, drive.V_in);
+  connect(drive.port_b, shaftEnd.ports[1]);
+  connect(shaftEnd.ports[2], shaftCompliance.portsIn[1]);
+  connect(shaftCompliance.portsOut[1], shaftStiffness.port);
+  connect(shaftCompliance.portsOut[2], shaftDamping.port);
+  connect(shaftEnd.ports[3], incline.port_a);
+  connect(incline.port_b, wedgeTravel.portsIn[1]);
+  connect(wedgeTravel.portsOut[1], wedgeMass.port);
+  connect(wedgeTravel.portsOut[2], wedge.port_a);
+  connect(wedge.port_b, caliper.port);
+  drive.F_n = F_cl;
+  F_cl = caliper.F;
+  I_m = drive.I_m;
+  omega_m = drive.omega_m;
+  P_usage = V_in*I_m;
+  der(E_usage) = P_usage;
+  annotation (
+    Documentation(info="<html>
+<p>The motor drives a wedge through a planetary gear, a roller screw and an axially compliant shaft (Figure 1c, Figure 2c).
+Friction between pad and disc drags the wedge further in (self-reinforcement): with mu_cal &gt; tan(alpha), as in Table 1's
+initial set, the wedge has negative stiffness and the open loop is unstable.</p>
+<p>States: winding flux, rotor momentum, LuGre z, shaft deflection q_ax, wedge momentum, pad normal travel
+X_cal = X_w tan(alpha), and E_usage. Eq 9h mixes X_w and X_cal; here the normal force is K_cal max(X_w tan(alpha) - x_0, 0),
+which with the default x_0 = 0 is Eq 9g's K_cal X_w tan(alpha).</p>
+<p>Power balance: P_source = P_loss + der(E_stored), where P_source includes the disc's share through the wedge.</p></html>"),
+    Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,255,230}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,30},{90,-30}}, textString="EWB")}));
+end EWB;

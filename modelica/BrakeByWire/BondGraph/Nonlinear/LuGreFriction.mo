@@ -1,0 +1,39 @@
+within BrakeByWire.BondGraph.Nonlinear;
+model LuGreFriction "LuGre friction (Eq 10) on a rotational 1-junction, with load-dependent Coulomb and static levels"
+  extends BrakeByWire.Interfaces.OnePort;
+  parameter Real sigma_0(unit="N.m/rad", min=0) "Bristle stiffness";
+  parameter Real sigma_1(unit="N.m.s/rad", min=0) "Bristle damping";
+  parameter Real sigma_2(unit="N.m.s/rad", min=0) "Viscous friction coefficient";
+  parameter Real omega_s(unit="rad/s", min=0) "Stribeck speed";
+  parameter Real j(unit="1", min=0) "Stribeck shape exponent";
+  parameter Real C(unit="N.m", min=0) "Coulomb friction torque at no load (Eq 10d)";
+  parameter Real G(unit="N.m/N", min=0) "Growth of the Coulomb and static torques with the clamp force (Eq 10d)";
+  parameter Real tau_s(unit="N.m", min=0) "Static friction torque at no load";
+  BrakeByWire.Interfaces.RealInput F_n(unit="N") "Clamp force that loads the gear train"
+    annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
+  Real omega(unit="rad/s") "Sliding speed (the port flow)";
+  Real tau_f(unit="N.m") "Friction torque (the port effort)";
+  Real tau_c(unit="N.m") "Coulomb level";
+  Real g(unit="N.m") "Stribeck curve g(omega)";
+  Real z(unit="rad", start=0, fixed=true) "Bristle deflection";
+  Real dz(unit="rad/s") "Bristle deflection rate";
+  Real energy(unit="J") "Elastic energy stored in the bristles";
+  Real lossPower(unit="W") "Dissipated power: friction power less the rate of bristle energy";
+equation
+  omega = f;
+  tau_f = e;
+  tau_c = C + G*F_n;
+  g = tau_c + (tau_s + G*F_n - tau_c)*exp(-abs(omega/omega_s)^j);
+  // Eq 10b as printed lacks the absolute value; LuGre has sigma_0*|omega|*z/g (errata).
+  dz = omega - sigma_0*abs(omega)*z/g;
+  der(z) = dz;
+  tau_f = sigma_0*z + sigma_1*dz + sigma_2*omega;
+  energy = 0.5*sigma_0*z^2;
+  lossPower = tau_f*omega - sigma_0*z*dz;
+  annotation (Documentation(info="<html>
+<p>Eq 10: g = tau_c + (tau_s(F_n) - tau_c) exp(-|omega/omega_s|^j), dz/dt = omega - sigma_0 |omega| z / g,
+tau_f = sigma_0 z + sigma_1 dz/dt + sigma_2 omega, with tau_c = C + G F_n (Eq 10d). The static level grows with
+the load by the same G (tau_s(F_n) = tau_s + G F_n), as in the first author's model.</p>
+<p>The bristles store <code>energy = sigma_0 z^2 / 2</code>; the rest of the friction power is <code>lossPower</code>.</p></html>"),
+    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="LuGre")}));
+end LuGreFriction;

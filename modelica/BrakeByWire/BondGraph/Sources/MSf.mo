@@ -1,0 +1,12 @@
+within BrakeByWire.BondGraph.Sources;
+model MSf "Modulated flow source"
+  extends BrakeByWire.Interfaces.OnePort;
+  BrakeByWire.Interfaces.RealInput u "Source flow, delivered out of the source into the bond"
+    annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
+  Real power "Power delivered into the bond graph";
+equation
+  f = -u;
+  power = -e*f;
+  annotation (Documentation(info="<html><p>Imposes the flow given by the input signal <code>u</code>.</p></html>"),
+    Icon(graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}), Text(extent={{-50,30},{50,-30}}, textString="MSf")}));
+end MSf;

@@ -1,0 +1,104 @@
+"""Structural analysis: match equations to unknowns and sort them into blocks (BLT form).
+
+Unknowns of the continuous equations are the state derivatives and every variable that is
+neither a parameter, an input nor a state. Each equation is matched to one unknown it can be
+solved for (an unknown occurring outside if-conditions); the strongly connected components of
+the dependency graph are the blocks, sorted so that every block only uses values computed
+before it. A block of more than one equation is an algebraic loop.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import networkx as nx
+import sympy
+
+from .errors import BuildError
+from .frontend import FlatModel
+from .symbolic import IfExpr
+from .translate import derivative_symbol
+
+
+@dataclass
+class Block:
+    """Equations (indices into FlatModel.equations) solved together for ``unknowns``."""
+
+    equations: list[int]
+    unknowns: list[sympy.Symbol]
+
+
+@dataclass
+class SortedModel:
+    """The blocks in evaluation order, and for each unknown the states/inputs it depends on."""
+
+    blocks: list[Block]
+    unknowns: list[sympy.Symbol]
+    dependencies: dict[sympy.Symbol, set[sympy.Symbol]]
+
+
+def unknowns_of(model: FlatModel) -> list[sympy.Symbol]:
+    """State derivatives first, then the other time-varying unknowns in declaration order."""
+    derivatives = [derivative_symbol(name) for name in model.states]
+    others = [v.symbol for v in model.variables.values()
+              if v.kind in ("local", "output") and v.name not in model.states]
+    return derivatives + others
+
+
+def solvable_symbols(residual: sympy.Expr) -> set[sympy.Symbol]:
+    """Symbols that occur outside if-conditions (so the equation can be solved for them)."""
+    conditions = {f.args[0]: sympy.true for f in residual.atoms(IfExpr)}
+    stripped = residual.xreplace(conditions)
+    return {s for s in stripped.free_symbols if isinstance(s, sympy.Symbol)}
+
+
+def sort_equations(model: FlatModel) -> SortedModel:
+    """Match and sort; BuildError names the equations or variables that cannot be matched."""
+    unknowns = unknowns_of(model)
+    unknown_set = set(unknowns)
+    n_eq = len(model.equations)
+    if n_eq != len(unknowns):
+        raise BuildError(model.class_name,
+                         f"unbalanced model: {n_eq} equations for {len(unknowns)} unknowns",
+                         "add or remove equations so that every unknown has exactly one")
+    graph = nx.Graph()
+    equation_nodes = [("eq", i) for i in range(n_eq)]
+    graph.add_nodes_from(equation_nodes, bipartite=0)
+    graph.add_nodes_from(unknowns, bipartite=1)
+    for i, equation in enumerate(model.equations):
+        for symbol in solvable_symbols(equation.residual) & unknown_set:
+            graph.add_edge(("eq", i), symbol)
+    matching = nx.bipartite.hopcroft_karp_matching(graph, top_nodes=equation_nodes)
+    unmatched_equations = [i for i in range(n_eq) if ("eq", i) not in matching]
+    if unmatched_equations:
+        unmatched_unknowns = [str(u) for u in unknowns if u not in matching]
+        listed = "\n    ".join(model.equations[i].origin for i in unmatched_equations)
+        raise BuildError(model.class_name,
+                         "structurally singular model: these equations cannot be matched to the unknowns "
+                         f"{', '.join(unmatched_unknowns)}:\n    {listed}",
+                         "check for equations that over-determine some variables while others have none "
+                         "(a higher-index DAE also shows this; the embedded back end does no index reduction)")
+    solved_by = {matching[("eq", i)]: i for i in range(n_eq)}
+    dependency_graph = nx.DiGraph()
+    dependency_graph.add_nodes_from(range(n_eq))
+    for i, equation in enumerate(model.equations):
+        for symbol in equation.residual.free_symbols & unknown_set:
+            j = solved_by[symbol]
+            if j != i:
+                dependency_graph.add_edge(j, i)
+    condensed = nx.condensation(dependency_graph)
+    blocks: list[Block] = []
+    dependencies: dict[sympy.Symbol, set[sympy.Symbol]] = {}
+    known_inputs = {model.variables[n].symbol for n in model.states} | \
+                   {v.symbol for v in model.variables.values() if v.kind == "input"}
+    for component in nx.topological_sort(condensed):
+        members = sorted(condensed.nodes[component]["members"])
+        block_unknowns = [matching[("eq", i)] for i in members]
+        used = set().union(*(model.equations[i].residual.free_symbols for i in members))
+        depends = used & known_inputs
+        for symbol in used & unknown_set:
+            if symbol not in block_unknowns:
+                depends |= dependencies[symbol]
+        for symbol in block_unknowns:
+            dependencies[symbol] = depends
+        blocks.append(Block(equations=members, unknowns=block_unknowns))
+    return SortedModel(blocks=blocks, unknowns=unknowns, dependencies=dependencies)
