@@ -5,7 +5,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
   parameter Real J_m(unit="kg.m2", min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
   parameter Real D_m(unit="N.m.s/rad", min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
   parameter Real N_s(unit="m/rad", min=7.96e-5, max=1.3e-3) = 6.37e-4 "Screw lead per radian (Table 1 initial N_s; only N_s*N_p enters)";
-  parameter Real N_p(unit="1", min=6/266, max=18/266) = 4.14e-2 "Gear reduction (Table 1 initial N_p; only N_s*N_p enters)";
+  parameter Real N_p(unit="1", min=0.022556390977443608, max=0.06766917293233082) = 4.14e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; only N_s*N_p enters)";
   parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 3.35e7 "Caliper stiffness (Table 1 initial)";
   parameter Real K_t(unit="N.m/A", min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
   parameter Real x_0(unit="m", min=0) = 0.15e-3 "Caliper clearance (first author's model)";

@@ -5,7 +5,7 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
   parameter Real J_m(unit="kg.m2", min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
   parameter Real D_m(unit="N.m.s/rad", min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
   parameter Real N_s(unit="m/rad", min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
-  parameter Real N_p(unit="1", min=6/266, max=18/266) = 4.17e-2 "Gear reduction (Table 1 initial N_p; 1/24 in the first author's model)";
+  parameter Real N_p(unit="1", min=0.022556390977443608, max=0.06766917293233082) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
   parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
   parameter Real K_t(unit="N.m/A", min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
   parameter Real alpha(unit="rad", displayUnit="deg", min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";

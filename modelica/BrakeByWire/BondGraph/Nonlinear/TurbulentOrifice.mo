@@ -4,8 +4,7 @@ model TurbulentOrifice "Modulated turbulent orifice (R element): Q = C_d S u sig
   parameter Real C_d(unit="1", min=0) = 0.62 "Discharge coefficient";
   parameter Real S(unit="m2", min=0) "Flow area when fully open";
   parameter Real rho(unit="kg/m3", min=0) = 850 "Fluid density";
-  parameter Real dp_smooth(unit="Pa", min=0) = 1e3
-    "Pressure drop below which the law turns linear (numerical choice, 1e-4 of the MPa operating range)";
+  parameter Real dp_smooth(unit="Pa", min=0) = 1e3 "Pressure drop below which the law turns linear (numerical choice, 1e-4 of the MPa operating range)";
   BrakeByWire.Interfaces.RealInput u(unit="1", min=0, max=1) "Valve opening (duty ratio, 0 closed .. 1 fully open)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
   Real dp(unit="Pa") "Pressure drop across the orifice (the port effort)";

@@ -1,0 +1,21 @@
+within BrakeByWire.Examples;
+model EMBBrakingVehicle "One-wheel vehicle at 20 m/s braked by the EMB (2 V from 0.05 s to 0.5 s, then held)"
+  extends BrakeByWire.Icons.Example;
+  BrakeByWire.Actuators.EMB emb "Actuator with Table 1's initial set"
+    annotation (Placement(transformation(extent={{-40,-20},{0,20}})));
+  BrakeByWire.Blocks.Step apply(height=2, startTime=0.05) "Apply"
+    annotation (Placement(transformation(extent={{-90,10},{-70,30}})));
+  BrakeByWire.Blocks.Step hold(height=-2, startTime=0.5) "Hold"
+    annotation (Placement(transformation(extent={{-90,-30},{-70,-10}})));
+  BrakeByWire.Blocks.Add voltage "Motor voltage"
+    annotation (Placement(transformation(extent={{-60,-10},{-50,0}})));
+  BrakeByWire.Vehicle.OneWheel vehicle "One-wheel vehicle"
+    annotation (Placement(transformation(extent={{30,-20},{70,20}})));
+equation
+  connect(apply.y, voltage.u1);
+  connect(hold.y, voltage.u2);
+  connect(voltage.y, emb.V_in);
+  connect(emb.F_cl, vehicle.F_cl);
+  annotation (experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-4),
+    Documentation(info="<html><p>The clamp force becomes brake torque on the wheel; the tyre slip and the vehicle's deceleration follow.</p></html>"));
+end EMBBrakingVehicle;

@@ -1,0 +1,27 @@
+within BrakeByWire.Vehicle;
+model BurckhardtTyre "Longitudinal tyre force from slip, Burckhardt law (dissipative two-port)"
+  extends BrakeByWire.Interfaces.TwoPort;
+  parameter Real F_z(unit="N", min=0) "Normal load on the tyre";
+  parameter Real c1(unit="1") = 1.2801 "Burckhardt c1 (dry asphalt, first author's model)";
+  parameter Real c2(unit="1") = 23.99 "Burckhardt c2 (dry asphalt, first author's model)";
+  parameter Real c3(unit="1") = 0.52 "Burckhardt c3 (dry asphalt, first author's model)";
+  parameter Real v_min(unit="m/s", min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)";
+  Real v_rim(unit="m/s") "Speed of the tyre's rim, omega*R_eff (flow into port_a)";
+  Real v(unit="m/s") "Vehicle speed (flow into port_b)";
+  Real s(unit="1") "Longitudinal slip, positive when braking";
+  Real mu(unit="1") "Tyre-road friction coefficient";
+  Real F_x(unit="N") "Tyre force: decelerates the vehicle, spins up the wheel";
+  Real lossPower(unit="W") "Power dissipated in the contact patch";
+equation
+  v_rim = port_a.f;
+  v = port_b.f;
+  s = (v - v_rim)/max(abs(v), v_min);
+  mu = sign(s)*(c1*(1 - exp(-c2*abs(s))) - c3*abs(s));
+  F_x = mu*F_z;
+  port_a.e = -F_x;
+  port_b.e = F_x;
+  lossPower = F_x*(v - v_rim);
+  annotation (Documentation(info="<html><p>mu(s) = c1 (1 - exp(-c2 s)) - c3 s (Burckhardt), odd in s. The force is
+<code>F_x = mu F_z</code>; the element dissipates <code>F_x (v - v_rim)</code>.</p></html>"),
+    Icon(graphics={Ellipse(extent={{-50,50},{50,-50}}, lineColor={0,0,0}), Line(points={{-60,-50},{60,-50}}, color={0,0,0})}));
+end BurckhardtTyre;

@@ -1,0 +1,53 @@
+within BrakeByWire.Vehicle;
+model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt tyre and disc brake"
+  parameter Real M(unit="kg", min=0) = 400 "Quarter-car mass (first author's model)";
+  parameter Real J_y(unit="kg.m2", min=0) = 1.17 "Wheel inertia (first author's model)";
+  parameter Real R_eff(unit="m", min=0) = 0.3 "Wheel effective radius (first author's model)";
+  parameter Real b_w(unit="N.m.s/rad", min=0) = 0.01 "Wheel bearing damping (first author's model)";
+  parameter Real g_n(unit="m/s2") = 9.81 "Gravitational acceleration";
+  parameter Real mu_pad(unit="1", min=0) = 0.35 "Pad-to-disc friction coefficient (first author's mu_cal)";
+  parameter Real r_disc(unit="m", min=0) = 0.11 "Effective friction radius of the disc (estimate, low confidence)";
+  parameter Real v_start(unit="m/s") = 20 "Initial vehicle speed (wheel rolling without slip)";
+
+  BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Clamp force from the actuator"
+    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+  BrakeByWire.Interfaces.RealOutput v(unit="m/s") "Vehicle speed"
+    annotation (Placement(transformation(extent={{100,30},{120,50}})));
+  BrakeByWire.Interfaces.RealOutput omega(unit="rad/s") "Wheel speed"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  BrakeByWire.Interfaces.RealOutput slip(unit="1") "Longitudinal slip"
+    annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
+
+  BrakeByWire.BondGraph.Junctions.J1 wheel(nIn=0, nOut=4) "Wheel: common speed omega"
+    annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+  BrakeByWire.BondGraph.Elements.I wheelInertia(i=J_y, p_start=J_y*v_start/R_eff) "Wheel inertia J_y"
+    annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
+  BrakeByWire.BondGraph.Elements.R bearing(r=b_w) "Bearing damping"
+    annotation (Placement(transformation(extent={{-90,20},{-70,40}})));
+  BrakeByWire.Vehicle.DiscBrake brake(mu_pad=mu_pad, r_disc=r_disc) "Disc brake"
+    annotation (Placement(transformation(extent={{-60,-40},{-40,-20}})));
+  BrakeByWire.BondGraph.Elements.TF rolling(m=R_eff) "Wheel radius: rim speed per wheel speed"
+    annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+  BrakeByWire.Vehicle.BurckhardtTyre tyre(F_z=M*g_n) "Tyre-road contact"
+    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  BrakeByWire.BondGraph.Junctions.J1 body(nIn=0, nOut=2) "Vehicle body: common speed v"
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  BrakeByWire.BondGraph.Elements.I mass(i=M, p_start=M*v_start) "Quarter-car mass M"
+    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+equation
+  connect(F_cl, brake.F_cl);
+  connect(wheel.portsOut[1], wheelInertia.port);
+  connect(wheel.portsOut[2], bearing.port);
+  connect(wheel.portsOut[3], brake.port);
+  connect(wheel.portsOut[4], rolling.port_a);
+  connect(rolling.port_b, tyre.port_a);
+  connect(body.portsOut[1], mass.port);
+  connect(body.portsOut[2], tyre.port_b);
+  v = body.f;
+  omega = wheel.f;
+  slip = tyre.s;
+  annotation (Documentation(info="<html><p>The wheel's kinetic energy drives the bearing, brake and tyre; the tyre
+force decelerates the body. Every bond points out of the two 1-junctions, so the efforts at each sum to zero.
+Parameters from shared/reference/parameters.md; r_disc is an estimate.</p></html>"),
+    Icon(graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={80,80,80}, fillPattern=FillPattern.Solid)}));
+end OneWheel;
