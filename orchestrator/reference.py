@@ -73,18 +73,25 @@ def _emb_derivatives(x, u, p):
     ])
 
 
-def _emb_signals(x, u, p):
-    return {"F_cl": _emb_force(x, p), "P_usage": u["V_in"] * x[0], "E_usage": x[4],
-            "I_m": x[0], "omega_m": x[1]}
+def _motor_signals(force, energy_index: int):
+    """Outputs of a motor-driven actuator whose states start with I_m, omega_m."""
+    def signals(x, u, p):
+        return {"F_cl": force(x, p), "P_usage": u["V_in"] * x[0], "E_usage": x[energy_index],
+                "I_m": x[0], "omega_m": x[1]}
+    return signals
+
+
+_MOTOR_INPUTS = (("V_in", "V"),)
+_MOTOR_OUTPUTS = (("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("I_m", "A"), ("omega_m", "rad/s"))
 
 
 EMB = ActuatorEquations(
     name="EMB",
     states=(("I_m", "A"), ("omega_m", "rad/s"), ("z", "rad"), ("X_cal", "m"), ("E_usage", "J")),
-    inputs=(("V_in", "V"),),
-    outputs=(("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("I_m", "A"), ("omega_m", "rad/s")),
+    inputs=_MOTOR_INPUTS,
+    outputs=_MOTOR_OUTPUTS,
     derivatives=_emb_derivatives,
-    signals=_emb_signals,
+    signals=_motor_signals(_emb_force, 4),
     state_scale=(10.0, 100.0, 1e-4, 1e-3, 10.0),
 )
 
@@ -115,19 +122,14 @@ def _ewb_derivatives(x, u, p):
     ])
 
 
-def _ewb_signals(x, u, p):
-    return {"F_cl": _ewb_force(x, p), "P_usage": u["V_in"] * x[0], "E_usage": x[6],
-            "I_m": x[0], "omega_m": x[1]}
-
-
 EWB = ActuatorEquations(
     name="EWB",
     states=(("I_m", "A"), ("omega_m", "rad/s"), ("z", "rad"), ("q_ax", "m"), ("V_w", "m/s"),
             ("X_w", "m"), ("E_usage", "J")),
-    inputs=(("V_in", "V"),),
-    outputs=(("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("I_m", "A"), ("omega_m", "rad/s")),
+    inputs=_MOTOR_INPUTS,
+    outputs=_MOTOR_OUTPUTS,
     derivatives=_ewb_derivatives,
-    signals=_ewb_signals,
+    signals=_motor_signals(_ewb_force, 6),
     state_scale=(10.0, 100.0, 1e-4, 1e-5, 0.1, 1e-3, 10.0),
 )
 
