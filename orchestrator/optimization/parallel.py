@@ -1,0 +1,173 @@
+"""Evaluate many points in parallel: in-process, worker processes, or a Dask cluster.
+
+Every back end runs :func:`evaluate_point` on the workers, which never raises: a failing
+evaluation (exception, NaN cost) comes back as a failed result with its reason. Only a worker
+that dies outright (segfault, killed) is handled here: the process back end replaces the pool
+and retries the evaluation once on its own, the Dask back end lets the scheduler retry it once;
+after that it is logged as failed and the run goes on.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import time
+import traceback
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Mapping
+
+Objective = Callable[[Mapping[str, float]], Mapping[str, Any]]
+"""params -> {'cost': float, 'terms': {...}, 'metrics': {...}}; may raise."""
+
+
+@dataclass
+class PointResult:
+    """What a worker sends back for one point."""
+
+    cost: float
+    status: str
+    reason: str
+    terms: dict
+    metrics: dict
+    wall_s: float
+    attempts: int = 1
+
+
+def evaluate_point(objective: Objective, params: Mapping[str, float]) -> PointResult:
+    """Run the objective once, turning every failure into a result with a reason."""
+    start = time.perf_counter()
+    try:
+        out = objective(params)
+        cost = float(out["cost"])
+        if not math.isfinite(cost):
+            raise ValueError(f"cost is {cost}")
+        return PointResult(cost, "ok", "", dict(out.get("terms", {})), dict(out.get("metrics", {})),
+                           time.perf_counter() - start)
+    except Exception as err:  # noqa: BLE001 - every failure of one evaluation is data, not a crash
+        reason = f"{type(err).__name__}: {err}".strip()
+        tail = traceback.extract_tb(err.__traceback__)[-1:]
+        if tail:
+            reason += f" (at {tail[0].filename.rsplit('/', 1)[-1]}:{tail[0].lineno})"
+        return PointResult(math.nan, "failed", reason, {}, {}, time.perf_counter() - start)
+
+
+def _died(reason: str, attempts: int) -> PointResult:
+    return PointResult(math.nan, "failed", reason, {}, {}, 0.0, attempts)
+
+
+class SerialBackend:
+    """Evaluate in this process, one point at a time."""
+
+    name = "serial"
+    workers = 1
+
+    def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
+        for tag, params in jobs:
+            yield tag, evaluate_point(objective, params)
+
+    def close(self) -> None:
+        pass
+
+
+class ProcessBackend:
+    """A pool of worker processes on this machine (spawned, so each starts clean)."""
+
+    name = "processes"
+
+    def __init__(self, workers: int):
+        if workers < 1:
+            raise ValueError(f"workers must be at least 1, got {workers}")
+        self.workers = workers
+        self._context = multiprocessing.get_context("spawn")
+        self._pool: ProcessPoolExecutor | None = None
+
+    def _get_pool(self) -> ProcessPoolExecutor:
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=self._context)
+        return self._pool
+
+    def _reset_pool(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=False, cancel_futures=True)
+        self._pool = None
+
+    def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
+        pending = {}
+        orphans = []
+        for tag, params in jobs:
+            pending[self._get_pool().submit(evaluate_point, objective, params)] = (tag, params)
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            broken = False
+            for future in done:
+                tag, params = pending.pop(future)
+                try:
+                    yield tag, future.result()
+                except BrokenProcessPool:
+                    broken = True
+                    orphans.append((tag, params))
+            if broken:
+                # Every evaluation in flight is lost with the pool; which one killed it is unknown.
+                orphans += list(pending.values())
+                pending.clear()
+                self._reset_pool()
+        for tag, params in orphans:
+            yield tag, self._retry_alone(objective, params)
+
+    def _retry_alone(self, objective: Objective, params: Mapping[str, float]) -> PointResult:
+        """Second attempt in a fresh single-worker pool, so one bad point cannot take others down."""
+        with ProcessPoolExecutor(1, mp_context=self._context) as pool:
+            try:
+                result = pool.submit(evaluate_point, objective, params).result()
+            except BrokenProcessPool:
+                return _died("worker process died twice while evaluating this point", attempts=2)
+        result.attempts = 2
+        return result
+
+    def close(self) -> None:
+        self._reset_pool()
+
+
+class DaskBackend:
+    """Workers of a Dask distributed cluster, given its scheduler address (tcp://host:port)."""
+
+    name = "dask"
+
+    def __init__(self, address: str):
+        from distributed import Client
+
+        try:
+            self._client = Client(address, timeout="10s")
+        except OSError as err:
+            raise ConnectionError(f"cannot reach the Dask scheduler at {address!r}: {err}. "
+                                  "Start one with `dask scheduler` and `dask worker <address>`, "
+                                  "or leave the address out to use local worker processes.") from None
+        self.workers = max(1, sum(self._client.nthreads().values()))
+
+    def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
+        from distributed import as_completed
+
+        futures = {}
+        for tag, params in jobs:
+            # pure=False: two identical points are still two evaluations; retries=1: a worker
+            # that dies mid-evaluation gets its task re-run once elsewhere.
+            future = self._client.submit(evaluate_point, objective, dict(params), pure=False, retries=1)
+            futures[future] = tag
+        for future in as_completed(futures):
+            tag = futures[future]
+            try:
+                yield tag, future.result()
+            except Exception as err:  # noqa: BLE001 - KilledWorker and scheduler errors
+                yield tag, _died(f"Dask could not evaluate this point: {type(err).__name__}: {err}", 2)
+
+    def close(self) -> None:
+        self._client.close()
+
+
+def make_backend(workers: int = 1, scheduler: str | None = None):
+    """Serial for one worker, a process pool for more, Dask when a scheduler address is given."""
+    if scheduler:
+        return DaskBackend(scheduler)
+    return SerialBackend() if workers == 1 else ProcessBackend(workers)

@@ -1,0 +1,29 @@
+"""Cheap objectives for the optimization-machinery tests (importable by worker processes)."""
+
+from __future__ import annotations
+
+import math
+import os
+
+
+def shifted_bowl(params):
+    """A smooth bowl with its minimum at x = 0.3, y = 2e-3 (y searched in log space)."""
+    x, y = params["x"], params["y"]
+    terms = {"x": (x - 0.3) ** 2, "y": math.log10(y / 2e-3) ** 2}
+    return {"cost": terms["x"] + terms["y"], "terms": terms, "metrics": {"x_plus_y": x + y}}
+
+
+def bowl_that_fails_sometimes(params):
+    """The bowl, but x > 0.9 raises and 0.8 < x <= 0.85 returns NaN: both must be logged as failures."""
+    if params["x"] > 0.9:
+        raise FloatingPointError("simulated solver failure")
+    if 0.8 < params["x"] <= 0.85:
+        return {"cost": math.nan}
+    return shifted_bowl(params)
+
+
+def bowl_that_kills_its_worker(params):
+    """The bowl, but the worker process dies outright for x < 0.05."""
+    if params["x"] < 0.05:
+        os._exit(17)
+    return shifted_bowl(params)

@@ -1,0 +1,114 @@
+"""The search machinery on cheap objectives: determinism across back ends, resume, failures."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from orchestrator.optimization.log import EvaluationLog
+from orchestrator.optimization.search import Problem, SearchSettings, optimize
+from orchestrator.optimization.space import ParameterSpace
+
+import optimization_objectives as objectives
+
+SPACE = ParameterSpace(("x", "y"), (0.0, 1e-4), (1.0, 1e-1))
+SETTINGS = SearchSettings(seed=7, maxiter=12, popsize=6, polish_evaluations=20)
+
+
+def bowl(objective=objectives.shifted_bowl) -> Problem:
+    return Problem("bowl", SPACE, objective)
+
+
+def test_space_maps_decades_logarithmically():
+    assert SPACE.log_scaled == (False, True)
+    values = SPACE.to_physical([0.5, 0.5])
+    assert values["x"] == pytest.approx(0.5) and values["y"] == pytest.approx(1e-4 * 1000**0.5)
+    assert SPACE.to_unit(values) == pytest.approx([0.5, 0.5])
+    with pytest.raises(ValueError, match="lower bound"):
+        ParameterSpace(("a",), (2.0,), (1.0,))
+
+
+def test_search_finds_the_minimum_and_logs_every_evaluation(tmp_path):
+    result = optimize(bowl(), tmp_path / "log.jsonl", SETTINGS, progress=False)
+    assert result.params["x"] == pytest.approx(0.3, abs=2e-3)
+    assert result.params["y"] == pytest.approx(2e-3, rel=2e-2)
+    lines = (tmp_path / "log.jsonl").read_text().splitlines()
+    assert len(lines) == result.new_evaluations == result.evaluations
+    record = json.loads(lines[0])
+    assert {"params", "terms", "metrics", "status", "wall_s", "cost"} <= set(record)
+
+
+def test_same_seed_same_result_with_one_two_workers_and_dask(tmp_path):
+    serial = optimize(bowl(), tmp_path / "serial.jsonl", SETTINGS, progress=False)
+    two = optimize(bowl(), tmp_path / "two.jsonl", SETTINGS, workers=2, progress=False)
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        dask = optimize(bowl(), tmp_path / "dask.jsonl", SETTINGS, scheduler=cluster.scheduler_address,
+                        progress=False)
+    assert serial.params == two.params == dask.params
+    assert serial.cost == two.cost == dask.cost
+    assert serial.evaluations == two.evaluations == dask.evaluations
+
+
+def test_resume_after_a_kill_gives_the_same_result_without_rerunning(tmp_path):
+    reference = optimize(bowl(), tmp_path / "full.jsonl", SETTINGS, progress=False)
+    log = tmp_path / "killed.jsonl"
+    script = ("import sys; sys.path.insert(0, %r)\n"
+              "from test_optimization_machinery import bowl, SETTINGS\n"
+              "from orchestrator.optimization.search import optimize\n"
+              "optimize(bowl(), %r, SETTINGS, progress=False)\n") % (str(Path(__file__).parent), str(log))
+    proc = subprocess.Popen([sys.executable, "-c", script])
+    deadline = time.time() + 60
+    while time.time() < deadline and (not log.exists() or len(log.read_text().splitlines()) < 40):
+        time.sleep(0.005)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = len(EvaluationLog(log))
+    assert 40 <= done_before < reference.evaluations, "the run must be interrupted part way"
+    resumed = optimize(bowl(), log, SETTINGS, progress=False)
+    assert resumed.params == reference.params and resumed.cost == reference.cost
+    assert resumed.new_evaluations == reference.evaluations - done_before
+    keys = [json.loads(line)["key"] for line in log.read_text().splitlines()]
+    assert len(keys) == len(set(keys)), "an evaluation already logged was run again"
+
+
+def test_torn_last_line_is_skipped(tmp_path):
+    log = tmp_path / "log.jsonl"
+    optimize(bowl(), log, SearchSettings(seed=1, maxiter=1, popsize=3, polish_evaluations=0), progress=False)
+    n = len(log.read_text().splitlines())
+    with log.open("a") as f:
+        f.write('{"problem": "bowl", "key": "abc", "u": [0.1')
+    reread = EvaluationLog(log)
+    assert len(reread) == n and reread.torn_lines == 1
+    assert len(log.read_text().splitlines()) == n, "the torn line is dropped from the file"
+
+
+def test_failed_evaluations_are_logged_with_reasons_and_the_run_goes_on(tmp_path):
+    result = optimize(bowl(objectives.bowl_that_fails_sometimes), tmp_path / "log.jsonl", SETTINGS,
+                      workers=2, progress=False)
+    failed = [r for r in EvaluationLog(tmp_path / "log.jsonl") if not r.ok]
+    assert result.failed == len(failed) > 0
+    reasons = {r.reason.split(":")[0] for r in failed}
+    assert reasons == {"FloatingPointError", "ValueError"}
+    assert all(r.cost == 1e9 for r in failed)
+    assert result.params["x"] == pytest.approx(0.3, abs=5e-3)
+
+
+def test_a_worker_that_dies_is_replaced_retried_once_then_logged(tmp_path):
+    settings = SearchSettings(seed=3, maxiter=2, popsize=6, polish_evaluations=0)
+    result = optimize(bowl(objectives.bowl_that_kills_its_worker), tmp_path / "log.jsonl", settings,
+                      workers=2, progress=False)
+    records = list(EvaluationLog(tmp_path / "log.jsonl"))
+    died = [r for r in records if "died" in r.reason]
+    assert died and all(r.params["x"] < 0.05 and r.attempts == 2 for r in died)
+    assert all(r.ok for r in records if r.params["x"] >= 0.05)
+    assert result.evaluations == len(records)
