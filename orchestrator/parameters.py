@@ -93,7 +93,9 @@ EWB = (
         "Moment of inertia of motor, gears and screw (Table 1 prints kg m^2 s^-2)"),
     _t1("D_m", "N.m.s/rad", 2.0e-4, 1.5e-2, 9e-3, 2.0e-4, 2.1e-4, "Viscous friction of the drive train"),
     _t1("N_s", "m/rad", 7.96e-5, 7.96e-4, 4.77e-4, 7.96e-4, 7.89e-4, "Screw lead per radian (Table 1 N_s)"),
-    _t1("N_p", "1", 6 / 266, 18 / 266, 4.17e-2, 6.77e-2, 6.76e-2, "Gear reduction (Table 1 N_p)"),
+    # Table 1 prints the TF-based EWB N_p as 6.77e-2, its own upper bound 18/266 = 0.067669 rounded
+    # to three digits; taken as the bound so the set stays inside Table 1's box.
+    _t1("N_p", "1", 6 / 266, 18 / 266, 4.17e-2, 18 / 266, 6.76e-2, "Gear reduction (Table 1 N_p)"),
     _t1("K_cal", "N/m", 2.3e7, 4.3e7, 3.35e7, 4.3e7, 4.29e7, "Caliper and wedge-to-disc stiffness"),
     _t1("K_t", "N.m/A", 5.0e-2, 5.2e-1, 6.97e-2, 5.0e-2, 5.88e-2, "Motor torque and back-EMF constant"),
     _t1("alpha", "rad", _deg(10), _deg(24.5), _deg(10), _deg(24.5), _deg(24), "Wedge angle"),
