@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test fmus optimize figures bench clean distclean venv
+.PHONY: all test fmus optimize figures bench clean distclean venv system-packages
 
 all: fmus
 
@@ -17,11 +17,25 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-test: $(STAMP)
+test: $(STAMP) system-packages
 	$(PY) -m pytest
 
-fmus: $(STAMP)
-	@echo "make fmus: the FMU back end is not there yet (issue 3)." >&2; exit 2
+# Debian packages the FMU build links: SUNDIALS CVODE (static archives) for the Co-Simulation
+# integrator. Installed only when missing; CI runs as root on a fresh machine.
+SYSTEM_PACKAGES := libsundials-dev
+
+system-packages:
+	@missing=$$(for p in $(SYSTEM_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+		echo "installing Debian packages: $$missing"; \
+		apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
+	fi
+
+# FMI 2.0 FMUs (ME + CS) of the actuators. COMPILER=auto uses OpenModelica when omc is installed
+# and the embedded back end otherwise; COMPILER=omc or COMPILER=embedded forces one.
+COMPILER ?= auto
+fmus: $(STAMP) system-packages
+	$(PY) -m orchestrator.fmubuild --compiler $(COMPILER)
 
 optimize: $(STAMP)
 	@echo "make optimize: the optimization drivers are not there yet (issue 5)." >&2; exit 2

@@ -7,7 +7,7 @@ that error messages quote.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +15,7 @@ import rumoca
 import sympy
 
 from .errors import BuildError
-from .translate import TIME, RelationTable, Translator, derivative_symbol
+from .translate import RelationTable, Translator
 
 VALUE_TYPES = ("Real", "Integer", "Boolean")
 
@@ -38,7 +38,6 @@ class Variable:
     nominal: float | None
     start: sympy.Expr | None
     binding: sympy.Expr | None
-    fixed: bool | None
     symbol: sympy.Symbol
 
 
@@ -71,7 +70,6 @@ class FlatModel:
     relations: RelationTable
     states: list[str]
     experiment: Experiment
-    sources: list[Path] = field(default_factory=list)
 
 
 def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> FlatModel:
@@ -86,37 +84,77 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> Fl
         flat = model.to_dict("flat")
         dae = model.to_dict("dae")
     except rumoca.RumocaError as error:
-        raise BuildError(class_name, _describe_rumoca_error(error, model_file, library_root),
-                         "fix the Modelica source at the position given") from None
-    sources = _source_texts(dae)
+        problem = _describe_rumoca_error(error, model_file)
+        remedy = ("give every unknown exactly one equation (count the equations of the class and its components)"
+                  if "unbalanced" in problem else "fix the Modelica source at the position given")
+        raise BuildError(class_name, problem, remedy) from None
+    sources = _source_texts(dae, library_root)
     return _build_flat_model(class_name, flat, sources)
 
 
-def _describe_rumoca_error(error: Exception, model_file: Path, library_root: Path) -> str:
+def _describe_rumoca_error(error: Exception, model_file: Path) -> str:
     """rumoca's message, plus file:line:column of syntax errors (its CompileError has none)."""
     lines = [str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__]
     files = sorted(model_file.parent.rglob("*.mo")) if model_file.name == "package.mo" else [model_file]
     for path in files:
         for diagnostic in rumoca.validate_source(path.read_text(), filename=str(path)):
             if diagnostic.level == "error":
-                first = diagnostic.message.strip().splitlines()
-                detail = next((l.strip(" ×") for l in first if "×" in l), first[0] if first else "")
-                lines.append(f"{path}:{diagnostic.line}:{diagnostic.column}: {detail.strip()}")
+                text = diagnostic.message.strip()
+                detail = next((ln.strip(" ×") for ln in text.splitlines() if "×" in ln), text.splitlines()[0])
+                # The diagnostic's line field says 1 for parse errors; the rendered snippet
+                # carries the real position as [file:line:column].
+                position = re.search(r"\[[^\]]*:(\d+):(\d+)\]", text)
+                line, column = (position.group(1), position.group(2)) if position else (diagnostic.line,
+                                                                                        diagnostic.column)
+                lines.append(f"{path}:{line}:{column}: {detail.strip()}")
+    if len(lines) == 1:
+        lines += _places_of_quoted_names(lines[0], files)
     return "\n  ".join(lines)
 
 
-def _source_texts(dae: dict[str, Any]) -> dict[int, tuple[str, str]]:
-    """source id -> (path, text) from the DAE's source map."""
-    return {int(entry[0]): (entry[1], entry[2]) for entry in dae.get("source_map", {}).get("files", [])}
+def _places_of_quoted_names(message: str, files: list[Path], most: int = 3) -> list[str]:
+    """'file:line: text' where the names quoted in a compile error appear (rumoca gives no line)."""
+    places = []
+    for name in re.findall(r"'([^']+)'", message):
+        token = re.compile(rf"(?<![\w.]){re.escape(name.split('.')[-1])}(?!\w)")
+        for path in files:
+            for number, text in enumerate(path.read_text().splitlines(), start=1):
+                code = text.split("//")[0]
+                if token.search(code) and not code.lstrip().startswith("within"):
+                    places.append(f"{path}:{number}: {text.strip()}  ('{name}' appears here)")
+    return places[:most]
 
 
-def _origin(span: dict[str, Any] | None, sources: dict[int, tuple[str, str]], fallback: str) -> str:
-    """'file:line: source text' for a span, or the fallback text."""
+def _source_texts(dae: dict[str, Any], library_root: Path) -> dict[int, tuple[str, str]]:
+    """source id -> (path, text) from the DAE's source map.
+
+    Paths are relative to the directory above the library root (e.g. modelica/BrakeByWire/...),
+    so that generated code, and with it the GUID, does not depend on where the checkout is.
+    """
+    base = library_root.resolve().parent
+    texts = {}
+    for source_id, path, text in dae.get("source_map", {}).get("files", []):
+        resolved = Path(path).resolve()
+        shown = resolved.relative_to(base) if resolved.is_relative_to(base) else resolved
+        texts[int(source_id)] = (str(shown), text)
+    return texts
+
+
+def _origin(span: dict[str, Any] | None, sources: dict[int, tuple[str, str]], fallback: str,
+            scalar: sympy.Expr | None = None) -> str:
+    """'file:line: equation' for a span, or the fallback text.
+
+    The equation is the source text from the span to its semicolon; for the equations of a
+    for-loop (rumoca points them at the loop variable) it is the scalar residual = 0 instead.
+    """
     if not span or int(span["source"]) not in sources:
         return fallback
     path, text = sources[int(span["source"])]
     line = text.count("\n", 0, span["start"]) + 1
-    snippet = " ".join(text[span["start"]:span["end"]].split())
+    end = text.find(";", span["start"])
+    snippet = " ".join(text[span["start"]:end if end >= 0 else span["end"]].split())
+    if scalar is not None and ("=" not in snippet or re.search(r"\bloop\b", snippet)):
+        snippet = f"{scalar} = 0 (an equation of a for-loop)"
     return f"{path}:{line}: {snippet}"
 
 
@@ -126,18 +164,42 @@ def _keyword(value: Any) -> str:
 
 
 def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, tuple[str, str]]) -> FlatModel:
+    _check_supported(class_name, flat)
+    raw_variables: dict[str, dict[str, Any]] = flat["variables"]
+    constants = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Constant"}
+    parameters = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Parameter"}
+    symbols = {name: sympy.Symbol(name, real=True) for name in raw_variables}
+    relations = RelationTable()
+    translator = Translator(symbols, set(raw_variables) - constants - parameters, relations, class_name)
+    translator.symbols = {**symbols, **_constant_values(class_name, raw_variables, constants, translator)}
+    variables = _variables(raw_variables, flat.get("variable_type_names", {}), constants, parameters, translator)
+    equations = _equations(class_name, flat["equations"], raw_variables, variables, sources, translator)
+    derivative_names = {str(s) for eq in equations for s in eq.residual.free_symbols if str(s).startswith("der(")}
+    states = [name for name in variables if f"der({name})" in derivative_names]
+    for name in states:
+        if variables[name].kind in ("parameter", "input"):
+            raise BuildError(class_name, f"der() of {variables[name].kind} '{name}'",
+                             "take der() of continuous variables only")
+    _apply_initial_equations(class_name, flat.get("initial_equations", []), variables, states, sources, translator)
+    return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
+                     variables=variables, equations=equations, relations=relations, states=states,
+                     experiment=_experiment(class_name, sources))
+
+
+def _check_supported(class_name: str, flat: dict[str, Any]) -> None:
+    """BuildError for the constructs the embedded back end does not translate."""
     for key, construct in (("when_chains", "when-equations"), ("algorithms", "algorithm sections"),
-                           ("structured_equations", "if- or for-equations"),
                            ("initial_algorithms", "initial algorithms")):
         if flat.get(key):
             raise BuildError(class_name, f"{construct} are not supported by the embedded back end",
                              "express them as continuous equations with if-expressions, or build with COMPILER=omc")
-    raw_variables: dict[str, dict[str, Any]] = flat["variables"]
+    # rumoca keeps for-equations as templates and also writes out their scalar equations
+    # ("interiors_materialized"); only templates without that copy would be missing.
+    if any(not e.get("interiors_materialized") for e in flat.get("structured_equations", [])):
+        raise BuildError(class_name, "a for-equation that rumoca did not expand to scalar equations",
+                         "use for-loops with parameter bounds, or build with COMPILER=omc")
     type_names: dict[str, str] = flat.get("variable_type_names", {})
-    symbols = {name: sympy.Symbol(name, real=True) for name in raw_variables}
-    constants = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Constant"}
-    parameters = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Parameter"}
-    for name, raw in raw_variables.items():
+    for name, raw in flat["variables"].items():
         if raw.get("dims"):
             raise BuildError(class_name, f"array variable '{name}' is not supported", "use scalar variables")
         if type_names.get(name, "Real") not in VALUE_TYPES:
@@ -146,22 +208,26 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
         if _keyword(raw["variability"]) == "Discrete":
             raise BuildError(class_name, f"discrete variable '{name}' is not supported by the embedded back end",
                              "make it a continuous variable or a parameter")
-    relations = RelationTable()
-    time_varying = set(raw_variables) - constants - parameters
-    translator = Translator(symbols, time_varying, relations, class_name)
 
-    # Constants are inlined: the translator maps their names to their values.
-    constant_values: dict[sympy.Symbol, sympy.Expr] = {}
+
+def _constant_values(class_name: str, raw_variables: dict[str, dict[str, Any]], constants: set[str],
+                     translator: Translator) -> dict[str, sympy.Expr]:
+    """Constants are inlined: name -> value, with constants that use constants resolved."""
+    values: dict[sympy.Symbol, sympy.Expr] = {}
     for name in constants:
         raw = raw_variables[name]
         value = raw.get("binding") or raw.get("start")
         if value is None:
             raise BuildError(class_name, f"constant '{name}' has no value", "give it a binding equation")
-        constant_values[symbols[name]] = translator.expression(value, events=False)
-    for _ in range(len(constant_values)):
-        constant_values = {s: e.subs(constant_values) for s, e in constant_values.items()}
-    translator.symbols = {**symbols, **{str(s): v for s, v in constant_values.items()}}
+        values[sympy.Symbol(name, real=True)] = translator.expression(value, events=False)
+    for _ in range(len(values)):
+        values = {s: e.subs(values) for s, e in values.items()}
+    return {str(s): v for s, v in values.items()}
 
+
+def _variables(raw_variables: dict[str, dict[str, Any]], type_names: dict[str, str], constants: set[str],
+               parameters: set[str], translator: Translator) -> dict[str, Variable]:
+    """The non-constant variables; inputs and outputs of components inside the model are locals."""
     def attribute(raw: dict[str, Any], key: str) -> sympy.Expr | None:
         node = raw.get(key)
         return None if node is None else translator.expression(node, events=False)
@@ -179,37 +245,58 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
             kind = "output"
         else:
             kind = "local"
-        fixed = raw.get("fixed")
         variables[name] = Variable(
             name=name, kind=kind, value_type=type_names.get(name, "Real"),
             unit=raw.get("unit") or None, description=raw.get("description") or None,
             min=_number(attribute(raw, "min")), max=_number(attribute(raw, "max")),
             nominal=_number(attribute(raw, "nominal")),
-            start=attribute(raw, "start"), binding=attribute(raw, "binding"),
-            fixed=bool(fixed[0]) if isinstance(fixed, list) and fixed else None,
-            symbol=symbols[name])
+            start=attribute(raw, "start"), binding=attribute(raw, "binding"), symbol=translator.symbols[name])
+    return variables
 
+
+def _equations(class_name: str, raw_equations: list[dict[str, Any]], raw_variables: dict[str, dict[str, Any]],
+               variables: dict[str, Variable], sources: dict[int, tuple[str, str]],
+               translator: Translator) -> list[Equation]:
+    """The continuous equations, then the declaration equations of non-parameters (Real P = ...)."""
     equations = []
-    for raw in flat["equations"]:
+    for raw in raw_equations:
         fallback = _fallback_origin(raw.get("origin"))
         generated = isinstance(raw.get("origin"), dict) and next(iter(raw["origin"])) in ("Connection", "FlowSum")
         where = fallback if generated else _origin(raw.get("span"), sources, fallback)
         translator.where = f"{class_name}, equation {where}"
         residual = translator.expression(raw["residual"])
+        if not generated:
+            where = _origin(raw.get("span"), sources, fallback, residual)
         equations.append(Equation(residual=residual, origin=where))
-    if flat.get("initial_equations"):
-        raise BuildError(class_name, "initial equations are not supported by the embedded back end",
-                         "give the states start values (with fixed=true) instead, or build with COMPILER=omc")
+    for name, variable in variables.items():
+        if variable.kind != "parameter" and variable.binding is not None:
+            translator.where = f"{class_name}, declaration of {name}"
+            residual = variable.symbol - translator.expression(raw_variables[name]["binding"])
+            origin = _origin(raw_variables[name].get("source_span"), sources, f"declaration of {name}")
+            equations.append(Equation(residual=residual, origin=origin))
+    return equations
 
-    derivative_names = {str(s) for eq in equations for s in eq.residual.free_symbols if str(s).startswith("der(")}
-    states = [name for name in variables if f"der({name})" in derivative_names]
-    for name in states:
-        if variables[name].kind in ("parameter", "input"):
-            raise BuildError(class_name, f"der() of {variables[name].kind} '{name}'", "take der() of continuous variables only")
-    return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
-                     variables=variables, equations=equations, relations=relations, states=states,
-                     experiment=_experiment(class_name, sources),
-                     sources=sorted({Path(p) for p, _ in sources.values()}))
+
+def _apply_initial_equations(class_name: str, raw_equations: list[dict[str, Any]], variables: dict[str, Variable],
+                             states: list[str], sources: dict[int, tuple[str, str]], translator: Translator) -> None:
+    """Initial equations of the form state = f(parameters) become that state's start value.
+
+    Anything else (an initial equation on derivatives or algebraic variables, a steady-state
+    condition) would need an initialization system, which the embedded back end does not build.
+    """
+    parameters = {v.symbol for v in variables.values() if v.kind == "parameter"}
+    by_symbol = {variables[name].symbol: variables[name] for name in states}
+    for raw in raw_equations:
+        where = _origin(raw.get("span"), sources, "initial equation")
+        translator.where = f"{class_name}, initial equation {where}"
+        residual = translator.expression(raw["residual"], events=False)
+        unknowns = residual.free_symbols - parameters
+        state = next(iter(unknowns)) if len(unknowns) == 1 else None
+        slope = residual.diff(state) if state in by_symbol else sympy.Integer(0)
+        if state not in by_symbol or slope == 0 or slope.free_symbols - parameters:
+            raise BuildError(class_name, f"initial equation {where} is not of the form state = f(parameters)",
+                             "write it as a start value with fixed=true, or build with COMPILER=omc")
+        by_symbol[state].start = -residual.xreplace({state: sympy.Integer(0)}) / slope
 
 
 def _fallback_origin(origin: Any) -> str:
@@ -254,5 +341,3 @@ def _experiment(class_name: str, sources: dict[int, tuple[str, str]]) -> Experim
         break
     return experiment
 
-
-__all__ = ["Variable", "Equation", "Experiment", "FlatModel", "load_flat_model", "TIME", "derivative_symbol"]

@@ -63,8 +63,7 @@ def _solve_scalar(residual: sympy.Expr, unknown: sympy.Symbol) -> sympy.Expr | N
     """Explicit solution of residual(unknown) = 0, or None when there is no unique one."""
     slope = residual.diff(unknown)
     if slope != 0 and unknown not in slope.free_symbols:
-        return sympy.expand_mul(-residual.xreplace({unknown: sympy.Integer(0)}) / slope) \
-            if slope.is_number else -residual.xreplace({unknown: sympy.Integer(0)}) / slope
+        return -residual.xreplace({unknown: sympy.Integer(0)}) / slope
     if residual.atoms(IfExpr, EventRelation):
         return None
     try:
@@ -110,5 +109,5 @@ def _numerically_singular(jacobian: list[list[sympy.Expr]], unknowns: list[sympy
 def _evaluate(expr: sympy.Expr, point: dict[sympy.Symbol, sympy.Expr]) -> float:
     """Numeric value at ``point``; relations whose value is open take their first branch."""
     value = expr.xreplace(point)
-    value = value.replace(lambda e: isinstance(e, EventRelation), lambda e: sympy.true)
+    value = value.replace(lambda e: isinstance(e, EventRelation), lambda _: sympy.true)
     return complex(sympy.N(value)).real

@@ -46,9 +46,9 @@ def unknowns_of(model: FlatModel) -> list[sympy.Symbol]:
 
 def solvable_symbols(residual: sympy.Expr) -> set[sympy.Symbol]:
     """Symbols that occur outside if-conditions (so the equation can be solved for them)."""
-    conditions = {f.args[0]: sympy.true for f in residual.atoms(IfExpr)}
+    conditions = {f.args[0]: sympy.Dummy("condition") for f in residual.atoms(IfExpr)}
     stripped = residual.xreplace(conditions)
-    return {s for s in stripped.free_symbols if isinstance(s, sympy.Symbol)}
+    return {s for s in stripped.free_symbols if not isinstance(s, sympy.Dummy)}
 
 
 def sort_equations(model: FlatModel) -> SortedModel:
@@ -60,39 +60,37 @@ def sort_equations(model: FlatModel) -> SortedModel:
         raise BuildError(model.class_name,
                          f"unbalanced model: {n_eq} equations for {len(unknowns)} unknowns",
                          "add or remove equations so that every unknown has exactly one")
-    graph = nx.Graph()
-    equation_nodes = [("eq", i) for i in range(n_eq)]
-    graph.add_nodes_from(equation_nodes, bipartite=0)
-    graph.add_nodes_from(unknowns, bipartite=1)
-    for i, equation in enumerate(model.equations):
-        for symbol in solvable_symbols(equation.residual) & unknown_set:
-            graph.add_edge(("eq", i), symbol)
-    matching = nx.bipartite.hopcroft_karp_matching(graph, top_nodes=equation_nodes)
-    unmatched_equations = [i for i in range(n_eq) if ("eq", i) not in matching]
+    # Candidates in a fixed order (sets of symbols iterate in hash order, which changes between
+    # processes), so that matching, blocks and generated code are the same on every build.
+    candidates = [sorted(solvable_symbols(eq.residual) & unknown_set, key=str) for eq in model.equations]
+    solved_by = _match(candidates)
+    matched = set(solved_by.values())
+    unmatched_equations = [i for i in range(n_eq) if i not in matched]
     if unmatched_equations:
-        unmatched_unknowns = [str(u) for u in unknowns if u not in matching]
+        unmatched_unknowns = [str(u) for u in unknowns if u not in solved_by]
         listed = "\n    ".join(model.equations[i].origin for i in unmatched_equations)
         raise BuildError(model.class_name,
                          "structurally singular model: these equations cannot be matched to the unknowns "
                          f"{', '.join(unmatched_unknowns)}:\n    {listed}",
                          "check for equations that over-determine some variables while others have none "
                          "(a higher-index DAE also shows this; the embedded back end does no index reduction)")
-    solved_by = {matching[("eq", i)]: i for i in range(n_eq)}
+    unknown_of = {i: symbol for symbol, i in solved_by.items()}
     dependency_graph = nx.DiGraph()
     dependency_graph.add_nodes_from(range(n_eq))
     for i, equation in enumerate(model.equations):
-        for symbol in equation.residual.free_symbols & unknown_set:
+        for symbol in sorted(equation.residual.free_symbols & unknown_set, key=str):
             j = solved_by[symbol]
             if j != i:
                 dependency_graph.add_edge(j, i)
     condensed = nx.condensation(dependency_graph)
+    first_equation = {c: min(condensed.nodes[c]["members"]) for c in condensed}
     blocks: list[Block] = []
     dependencies: dict[sympy.Symbol, set[sympy.Symbol]] = {}
     known_inputs = {model.variables[n].symbol for n in model.states} | \
                    {v.symbol for v in model.variables.values() if v.kind == "input"}
-    for component in nx.topological_sort(condensed):
+    for component in nx.lexicographical_topological_sort(condensed, key=first_equation.__getitem__):
         members = sorted(condensed.nodes[component]["members"])
-        block_unknowns = [matching[("eq", i)] for i in members]
+        block_unknowns = [unknown_of[i] for i in members]
         used = set().union(*(model.equations[i].residual.free_symbols for i in members))
         depends = used & known_inputs
         for symbol in used & unknown_set:
@@ -102,3 +100,22 @@ def sort_equations(model: FlatModel) -> SortedModel:
             dependencies[symbol] = depends
         blocks.append(Block(equations=members, unknowns=block_unknowns))
     return SortedModel(blocks=blocks, unknowns=unknowns, dependencies=dependencies)
+
+
+def _match(candidates: list[list[sympy.Symbol]]) -> dict[sympy.Symbol, int]:
+    """Maximum matching unknown -> equation by augmenting paths, trying candidates in order."""
+    solved_by: dict[sympy.Symbol, int] = {}
+
+    def augment(equation: int, visited: set[sympy.Symbol]) -> bool:
+        for symbol in candidates[equation]:
+            if symbol in visited:
+                continue
+            visited.add(symbol)
+            if symbol not in solved_by or augment(solved_by[symbol], visited):
+                solved_by[symbol] = equation
+                return True
+        return False
+
+    for equation in range(len(candidates)):
+        augment(equation, set())
+    return solved_by

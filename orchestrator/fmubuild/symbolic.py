@@ -4,9 +4,10 @@ Two node types extend sympy so that Modelica's event semantics survive symbolic 
 
 * ``IfExpr(cond, a, b)``: a Modelica if-expression. Sympy's Piecewise would be rewritten and
   merged by sympy; this one stays as written and differentiates branch by branch.
-* ``EventRelation(index, lhs, rhs)``: a relation outside ``noEvent``. In generated code its value
-  is frozen between events and ``lhs - rhs`` is its event indicator. The operands are arguments so
-  that dependency analysis sees them; the index identifies the relation in the generated C.
+* ``EventRelation(index, operator, lhs, rhs)``: a relation outside ``noEvent``. In generated code
+  its value is frozen between events and ``lhs - rhs`` (shifted by a hysteresis band, see
+  runtime/model.h) is its event indicator. The operands are arguments so that dependency
+  analysis sees them; the index identifies the relation in the generated C.
 """
 from __future__ import annotations
 
@@ -65,11 +66,6 @@ class EventRelation(BooleanFunction):
     def rhs(self) -> sympy.Expr:
         return self.args[3]
 
-    @property
-    def indicator(self) -> sympy.Expr:
-        """Event indicator: changes sign where the relation changes value."""
-        return self.lhs - self.rhs
-
 
 def make_event_relation(index: int, operator: str, lhs: sympy.Expr, rhs: sympy.Expr) -> EventRelation:
     """Build relation ``index``; ``operator`` is one of >, <, >=, <=."""
@@ -81,7 +77,3 @@ def plain_relation(operator: str, lhs: sympy.Expr, rhs: sympy.Expr) -> Boolean:
     return {">": sympy.StrictGreaterThan, "<": sympy.StrictLessThan,
             ">=": sympy.GreaterThan, "<=": sympy.LessThan}[operator](lhs, rhs, evaluate=False)
 
-
-def event_relations(expr: sympy.Basic) -> list[EventRelation]:
-    """All EventRelation nodes inside ``expr``."""
-    return sorted(expr.atoms(EventRelation), key=lambda r: r.index)

@@ -8,7 +8,8 @@ are rewritten as if-expressions on such relations, because their derivatives jum
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 import sympy
 
@@ -172,5 +173,6 @@ class Translator:
                          "use der, abs, sign, min, max, sqrt, exp, log, trigonometric functions, noEvent or smooth")
 
     def _FunctionCall(self, body: dict[str, Any], events: bool) -> sympy.Basic:
-        raise BuildError(self.where, "calls of user-defined Modelica functions are not supported by the embedded back end",
+        raise BuildError(self.where,
+                         "calls of user-defined Modelica functions are not supported by the embedded back end",
                          "write the function body inline as an equation, or build with COMPILER=omc")

@@ -1,0 +1,146 @@
+"""Build a set of FMUs, rebuilding only what changed.
+
+Each FMU has a stamp in <fmu dir>/.build/<name>.json. A build is skipped when nothing it reads
+changed (the Modelica sources, this back end's code, the class and the compiler). When some
+Modelica file changed, the embedded back end regenerates the model's C and XML and rewrites the
+FMU only if they differ, so editing one actuator leaves the other FMUs untouched.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .embedded import compile_and_pack, generate_sources
+from .errors import BuildError
+from .frontend import load_flat_model
+from .omc import build_with_omc, find_omc
+from . import package
+from .package import RUNTIME_DIR
+
+BACKEND_DIR = Path(__file__).parent
+REPOSITORY = BACKEND_DIR.parents[1]
+COMPILERS = ("auto", "embedded", "omc")
+
+
+@dataclass(frozen=True)
+class Target:
+    """FMU ``name`` (also its model identifier) built from Modelica class ``class_name``."""
+
+    name: str
+    class_name: str
+
+
+@dataclass
+class Outcome:
+    """What happened to one target: 'built', 'unchanged', 'up to date' or 'failed'."""
+
+    target: Target
+    status: str
+    seconds: float
+    detail: str = ""
+
+
+ACTUATOR_LIBRARY = REPOSITORY / "modelica" / "BrakeByWire"
+ACTUATOR_TARGETS = (
+    Target("EHB", "BrakeByWire.Actuators.EHB"),
+    Target("EMB", "BrakeByWire.Actuators.EMB"),
+    Target("EWB", "BrakeByWire.Actuators.EWB"),
+)
+
+
+def choose_compiler(requested: str) -> str:
+    """'embedded' or 'omc' for a requested 'auto', 'embedded' or 'omc'; BuildError if omc is missing."""
+    if requested not in COMPILERS:
+        raise BuildError("COMPILER", f"unknown compiler '{requested}'", f"use one of {', '.join(COMPILERS)}")
+    if requested == "omc" and find_omc() is None:
+        raise BuildError("COMPILER=omc", "OpenModelica's omc is not on PATH and OPENMODELICA_HOME is not set",
+                         "install OpenModelica, or build with the embedded back end (COMPILER=embedded)")
+    if requested == "auto":
+        return "omc" if find_omc() is not None else "embedded"
+    return requested
+
+
+def _digest(paths: list[Path], extra: str) -> str:
+    hasher = hashlib.sha256(extra.encode())
+    for path in sorted(paths):
+        hasher.update(str(path).encode())
+        hasher.update(path.read_bytes())
+    return hasher.hexdigest()
+
+
+def _input_files(library: Path) -> list[Path]:
+    """Everything a build reads: the Modelica package and the back end's sources."""
+    modelica = [p for p in library.rglob("*") if p.is_file() and p.suffix in (".mo", ".order")]
+    backend = [p for p in BACKEND_DIR.rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")]
+    return modelica + backend
+
+
+def _read_stamp(path: Path) -> dict[str, str]:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def _write_stamp(path: Path, stamp: dict[str, str]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".part")
+    partial.write_text(json.dumps(stamp, indent=1))
+    os.replace(partial, path)
+
+
+def build_target(target: Target, library: Path, output_dir: Path, compiler: str) -> Outcome:
+    """Build one FMU if needed. ``library`` is the package directory (holding package.mo)."""
+    started = time.monotonic()
+    destination = output_dir / f"{target.name}.fmu"
+    stamp_path = output_dir / ".build" / f"{target.name}.json"
+    stamp = _read_stamp(stamp_path)
+    inputs = _digest(_input_files(library), f"{target.class_name}|{compiler}")
+    if destination.is_file() and stamp.get("inputs") == inputs:
+        return Outcome(target, "up to date", time.monotonic() - started)
+    package_file = library / "package.mo"
+    if compiler == "omc":
+        build_with_omc(find_omc(), package_file, target.class_name, destination)
+        _write_stamp(stamp_path, {"inputs": inputs, "compiler": compiler})
+        return Outcome(target, "built", time.monotonic() - started, "OpenModelica")
+    flat = load_flat_model(package_file, target.class_name, library.parent)
+    model_c, description, n_loops = generate_sources(flat, target.name)
+    # What goes into the binary besides the generated sources: the runtime and the compile command.
+    binary_inputs = [p for p in RUNTIME_DIR.iterdir() if p.suffix in (".c", ".h")] + [Path(package.__file__)]
+    generated = _digest(binary_inputs, model_c + description.decode())
+    detail = (f"states {len(flat.states)}, event indicators {len(flat.relations.relations)}, "
+              f"algebraic loops {n_loops}")
+    if destination.is_file() and stamp.get("generated") == generated:
+        _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
+        return Outcome(target, "unchanged", time.monotonic() - started, detail)
+    compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
+                     destination)
+    _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
+    return Outcome(target, "built", time.monotonic() - started, detail)
+
+
+def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str) -> list[Outcome]:
+    """Build every target; a failing one is reported and the others still built."""
+    compiler = choose_compiler(requested_compiler)
+    outcomes = []
+    for target in targets:
+        started = time.monotonic()
+        try:
+            outcomes.append(build_target(target, library, output_dir, compiler))
+        except BuildError as error:
+            outcomes.append(Outcome(target, "failed", time.monotonic() - started, str(error)))
+    return outcomes
+
+
+def build_fmus(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str = "embedded"
+               ) -> dict[str, Path]:
+    """Build every target and return name -> FMU path; BuildError listing every failure."""
+    outcomes = build_all(targets, library, output_dir, requested_compiler)
+    failed = [o.detail for o in outcomes if o.status == "failed"]
+    if failed:
+        raise BuildError(str(library), "some FMUs failed to build:\n" + "\n".join(failed))
+    return {o.target.name: output_dir / f"{o.target.name}.fmu" for o in outcomes}

@@ -1,0 +1,186 @@
+"""Where each variable lives in the FMU and which FMI attributes it gets.
+
+All variables share one array r[] in the generated C. Real variables come first, so a Real
+value reference is the index; Integer and Boolean parameters are stored after them and get
+value references of their own type, numbered from 0. The FMI causality/variability/initial
+combinations chosen here are ones the FMI 2.0 standard allows (section 2.2.7, table of combinations):
+
+  parameter with a literal value     parameter / fixed / exact
+  parameter that nothing uses        local / constant / exact (consumed by flattening)
+  parameter bound to an expression   calculatedParameter / fixed / calculated
+  top-level input                    input / continuous (start required, no initial)
+  state, literal start               output or local / continuous / exact
+  state, start from parameters       output or local / continuous / calculated
+  state derivative, other unknowns   output or local / continuous / calculated
+
+A state's start value is its initial value whether or not it is declared fixed: the embedded
+back end has no initial equations that could determine it otherwise.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import networkx as nx
+import sympy
+
+from .errors import BuildError
+from .frontend import FlatModel, Variable
+from .translate import derivative_symbol
+
+KIND_PARAMETER, KIND_CALCULATED, KIND_INPUT, KIND_EXACT_START, KIND_COMPUTED = range(5)
+
+
+@dataclass
+class Slot:
+    """One scalar variable of the FMU."""
+
+    index: int                 # position in r[] (and in ModelVariables)
+    value_reference: int       # within its value type
+    name: str
+    symbol: sympy.Symbol
+    value_type: str            # Real, Integer or Boolean
+    causality: str
+    variability: str
+    initial: str | None
+    access: int                # KIND_* for the runtime's set checks
+    start: float | None        # literal start written to the XML
+    start_expression: sympy.Expr | None  # computed start (calculated parameters and states)
+    unit: str | None
+    description: str | None
+    min: float | None
+    max: float | None
+    nominal: float | None
+    derivative_of: int | None = None  # index of the state, for derivatives
+
+
+@dataclass
+class Layout:
+    """Slots in index order, plus the orders the generated code needs."""
+
+    slots: list[Slot]
+    by_symbol: dict[sympy.Symbol, Slot]
+    states: list[Slot]
+    derivatives: list[Slot]
+    calculated_order: list[Slot]   # calculated parameters in evaluation order
+
+
+def _literal(expr: sympy.Expr | None) -> float | None:
+    if expr is None or expr.free_symbols:
+        return None
+    if expr is sympy.true or expr is sympy.false:
+        return 1.0 if expr is sympy.true else 0.0
+    return float(expr)
+
+
+def make_layout(model: FlatModel) -> Layout:
+    """Assign indices: parameters, inputs, states, derivatives, then the other unknowns."""
+    where = model.class_name
+    variables = model.variables
+    parameters = [v for v in variables.values() if v.kind == "parameter"]
+    inputs = [v for v in variables.values() if v.kind == "input"]
+    states = [variables[n] for n in model.states]
+    others = [v for v in variables.values() if v.kind in ("local", "output") and v.name not in model.states]
+    for v in inputs + states + others:
+        if v.value_type != "Real":
+            raise BuildError(where, f"{v.value_type} variable '{v.name}' is not supported unless it is a parameter",
+                             "declare it as Real, or make it a parameter")
+    slots: list[Slot] = []
+    counters = {"Real": 0, "Integer": 0, "Boolean": 0}
+
+    def add(name: str, symbol: sympy.Symbol, value_type: str, causality: str, variability: str,
+            initial: str | None, access: int, start: float | None, start_expression: sympy.Expr | None,
+            source: Variable | None) -> Slot:
+        slot = Slot(index=len(slots), value_reference=counters[value_type], name=name, symbol=symbol,
+                    value_type=value_type, causality=causality, variability=variability, initial=initial,
+                    access=access, start=start, start_expression=start_expression,
+                    unit=source.unit if source and value_type == "Real" else None,
+                    description=source.description if source else None,
+                    min=source.min if source else None, max=source.max if source else None,
+                    nominal=source.nominal if source else None)
+        counters[value_type] += 1
+        slots.append(slot)
+        return slot
+
+    # A parameter that no equation, binding or start value uses was consumed by flattening
+    # (an array size, say): changing it would change nothing, so it is exposed as a constant.
+    used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations))
+    for v in variables.values():
+        for expr in (v.binding, v.start):
+            if expr is not None and expr.free_symbols - {v.symbol}:
+                used |= expr.free_symbols
+
+    def add_parameter(v: Variable) -> None:
+        value = v.binding if v.binding is not None else v.start
+        if value is None:
+            raise BuildError(where, f"parameter '{v.name}' has no value", "give it a binding, e.g. = 1.0")
+        literal = _literal(value)
+        if literal is not None and v.symbol not in used:
+            add(v.name, v.symbol, v.value_type, "local", "constant", "exact", KIND_COMPUTED, literal, None, v)
+        elif literal is not None:
+            add(v.name, v.symbol, v.value_type, "parameter", "fixed", "exact", KIND_PARAMETER, literal, None, v)
+        else:
+            add(v.name, v.symbol, v.value_type, "calculatedParameter", "fixed", "calculated", KIND_CALCULATED,
+                None, value, v)
+
+    for v in parameters:
+        if v.value_type == "Real":
+            add_parameter(v)
+    for v in inputs:
+        start = _literal(v.start)
+        add(v.name, v.symbol, "Real", "input", "continuous", None, KIND_INPUT, start if start is not None else 0.0,
+            None, v)
+    state_slots = []
+    for v in states:
+        causality = "output" if v.kind == "output" else "local"
+        literal = _literal(v.start) if v.start is not None else 0.0
+        if literal is not None:
+            slot = add(v.name, v.symbol, "Real", causality, "continuous", "exact", KIND_EXACT_START, literal, None, v)
+        else:
+            slot = add(v.name, v.symbol, "Real", causality, "continuous", "calculated", KIND_COMPUTED, None,
+                       v.start, v)
+        state_slots.append(slot)
+    derivative_slots = []
+    for state in state_slots:
+        source = variables[state.name]
+        slot = add(f"der({state.name})", derivative_symbol(state.name), "Real", "local", "continuous",
+                   "calculated", KIND_COMPUTED, None, None, None)
+        slot.unit = _derivative_unit(source.unit)
+        slot.description = f"time derivative of {state.name}"
+        slot.derivative_of = state.index
+        derivative_slots.append(slot)
+    for v in others:
+        causality = "output" if v.kind == "output" else "local"
+        add(v.name, v.symbol, "Real", causality, "continuous", "calculated", KIND_COMPUTED, None, None, v)
+    # Integer and Boolean parameters last: Real value references are then the indices 0..n_reals-1.
+    for v in parameters:
+        if v.value_type != "Real":
+            add_parameter(v)
+    by_symbol = {s.symbol: s for s in slots}
+    return Layout(slots=slots, by_symbol=by_symbol, states=state_slots, derivatives=derivative_slots,
+                  calculated_order=_calculated_order(where, slots))
+
+
+def _derivative_unit(unit: str | None) -> str | None:
+    """Unit of der(x) for x in ``unit``."""
+    if unit is None or unit == "":
+        return None
+    if unit == "1":
+        return "1/s"
+    return f"({unit})/s" if "/" in unit else f"{unit}/s"
+
+
+def _calculated_order(where: str, slots: list[Slot]) -> list[Slot]:
+    """Calculated parameters sorted so that each comes after those it uses."""
+    calculated = {s.symbol: s for s in slots if s.causality == "calculatedParameter"}
+    graph = nx.DiGraph()
+    graph.add_nodes_from(calculated)
+    for symbol, slot in calculated.items():
+        for used in sorted(slot.start_expression.free_symbols & set(calculated), key=str):
+            graph.add_edge(used, symbol)
+    try:
+        order = nx.lexicographical_topological_sort(graph, key=lambda s: calculated[s].index)
+        return [calculated[s] for s in order]
+    except nx.NetworkXUnfeasible:
+        cycle = " -> ".join(str(a) for a, _ in nx.find_cycle(graph))
+        raise BuildError(where, f"parameter bindings depend on each other in a cycle: {cycle}",
+                         "give one of them a literal value") from None

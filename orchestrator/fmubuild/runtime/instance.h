@@ -1,0 +1,51 @@
+/* The FMU instance shared by the FMI functions (fmi2_runtime.c) and the CVODE driver (cosim_cvode.c). */
+#ifndef BBW_INSTANCE_H
+#define BBW_INSTANCE_H
+
+#include "fmi2Functions.h"
+#include "model.h"
+
+/* States of the FMI 2.0 state machine, as bits so that a call can name the states it is allowed in. */
+enum InstanceState {
+    STATE_INSTANTIATED = 1 << 0,
+    STATE_INITIALIZATION = 1 << 1,
+    STATE_EVENT = 1 << 2,          /* Model Exchange */
+    STATE_CONTINUOUS = 1 << 3,     /* Model Exchange */
+    STATE_STEP_COMPLETE = 1 << 4,  /* Co-Simulation */
+    STATE_TERMINATED = 1 << 5,
+    STATE_ERROR = 1 << 6
+};
+
+typedef struct CosimSolver CosimSolver;
+
+typedef struct {
+    ModelData model;
+    fmi2Type type;
+    fmi2String instance_name;
+    const fmi2CallbackFunctions *callbacks;
+    int logging_on;
+    int state;               /* enum InstanceState */
+    int dirty;               /* unknowns must be recomputed before they are read */
+    int inputs_changed;      /* Co-Simulation: restart the integrator at the next step */
+    int tolerance_defined;
+    double tolerance;        /* relative tolerance of the Co-Simulation integrator */
+    double start_time;       /* [s] */
+    double *indicators;      /* model_n_relations event indicators */
+    double *states;          /* model_n_states scratch values */
+    CosimSolver *solver;     /* Co-Simulation only */
+} Instance;
+
+void instance_log(Instance *inst, fmi2Status status, const char *category, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+fmi2Status instance_update(Instance *inst);
+
+/* Co-Simulation integrator: created once per instance, restarted at each initialization. */
+int cosim_create(Instance *inst);
+int cosim_start(Instance *inst);
+int cosim_step(Instance *inst, double t, double h);
+void cosim_free(Instance *inst);
+
+#endif
