@@ -1,0 +1,196 @@
+"""Fixed-communication-step closed loop: a plant, the sampled controllers and a reference.
+
+The plant side is a small protocol (``Plant``): reset with parameters, set inputs, advance one
+communication step, read measurements. ``ReferencePlant`` implements it with the project's
+reference equations (``orchestrator.reference``), integrated between samples by a fixed-step
+L-stable SDIRK with the inputs held (zero-order hold); an FMU plant can implement the same four
+methods. At each sample t_k the master reads the measurements, runs the controllers from the
+outside in and applies their outputs over [t_k, t_k+1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping, Protocol
+
+import numpy as np
+import pandas as pd
+
+from . import ACTUATORS
+from .control.cascade import CascadeDesign, design
+from .control.discrete import (APPROACH_SPEED, CONTROL_RATE, EHB_DEADBAND, ClearanceApproach,
+                               FrictionFeedforward, SampledController, sampled_controllers)
+from .control.plants import force_per_angle
+from .parameters import check_values
+from .reference import equations
+from .scenarios import Scenario
+from .stiff import IntegrationError, Sdirk3
+
+FORCE_LIMIT = 50e3
+"""A clamp force beyond this [N] (five times the target) means the loop has diverged."""
+SUBSTEPS = 1
+"""Integration steps of the reference plant per communication step (see tests/test_closed_loop_accuracy)."""
+
+
+class ClosedLoopFailure(RuntimeError):
+    """The closed loop diverged (NaN, or a force beyond FORCE_LIMIT); the message says when and why."""
+
+
+class Plant(Protocol):
+    """What the master needs from a plant (the reference model here, an FMU later)."""
+
+    actuator: str
+
+    def reset(self, params: Mapping[str, float]) -> None:
+        """Back to rest at t = 0 with the given physical parameters (SI)."""
+
+    def set_inputs(self, values: Mapping[str, float]) -> None:
+        """Inputs held over the next step: V_in [V], or u_b and u_d [1]."""
+
+    def do_step(self, h: float) -> None:
+        """Advance the plant by h [s]."""
+
+    def measurements(self) -> dict[str, float]:
+        """F_cl [N], P_usage [W], E_usage [J] and I_m [A], omega_m [rad/s] (or P_cyl [Pa])."""
+
+
+class ReferencePlant:
+    """The reference equations as a ``Plant``, SDIRK3 steps with zero-order-hold inputs."""
+
+    def __init__(self, actuator: str, substeps: int = SUBSTEPS):
+        self.actuator = actuator
+        self.equations = equations(actuator)
+        self.substeps = substeps
+        self.params: dict[str, float] = {}
+        self.inputs = {name: 0.0 for name, _ in self.equations.inputs}
+        self.x = np.zeros(len(self.equations.states))
+        self.integrator = Sdirk3(np.asarray(self.equations.state_scale, dtype=float))
+
+    def reset(self, params: Mapping[str, float]) -> None:
+        self.params = check_values(self.actuator, dict(params))
+        self.x = np.zeros(len(self.equations.states))
+        self.inputs = {name: 0.0 for name, _ in self.equations.inputs}
+        self.integrator.reset()
+
+    def set_inputs(self, values: Mapping[str, float]) -> None:
+        unknown = set(values) - set(self.inputs)
+        if unknown:
+            raise ValueError(f"{self.actuator} has no input(s) {sorted(unknown)}; inputs: {sorted(self.inputs)}")
+        self.inputs.update({k: float(v) for k, v in values.items()})
+
+    def do_step(self, h: float) -> None:
+        u, p, rhs = dict(self.inputs), self.params, self.equations.derivatives
+        f = lambda x: rhs(x, u, p)  # noqa: E731 - the inputs are frozen for this step
+        for _ in range(self.substeps):
+            self.x = self.integrator.step(f, self.x, h / self.substeps)
+
+    def measurements(self) -> dict[str, float]:
+        return self.equations.signals(self.x, self.inputs, self.params)
+
+
+@dataclass(frozen=True)
+class ClosedLoopRun:
+    """One closed-loop run: every sampled signal, with units in the column names."""
+
+    actuator: str
+    scenario: Scenario
+    frame: pd.DataFrame
+
+
+def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant: Plant | None = None,
+        rate: float = CONTROL_RATE, controller_design: CascadeDesign | None = None,
+        compensate_friction: bool = True) -> ClosedLoopRun:
+    """Run ``actuator`` with parameters ``params`` through ``scenario`` at ``rate`` [Hz].
+
+    The controllers are designed for ``params`` unless ``controller_design`` is given. Raises
+    ValueError for bad input and ClosedLoopFailure when the loop diverges.
+    """
+    if actuator not in ACTUATORS:
+        raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
+    p = check_values(actuator, dict(params))
+    cascade = controller_design or design(actuator, p)
+    controllers = sampled_controllers(cascade, rate)
+    plant = plant or ReferencePlant(actuator)
+    plant.reset(p)
+    h = 1.0 / rate
+    n = int(round(scenario.duration * rate))
+    if actuator == "EHB":
+        step = _ehb_step
+    else:
+        friction = (FrictionFeedforward(p["C"], p["G"], p["tau_s"], p["omega_s"], p["j"], p["K_t"])
+                    if compensate_friction else None)
+        approach = ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p))
+        step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
+    internal_names = [name for name, _ in _internal_units(actuator)]
+    input_names = [name for name, _ in plant_units(actuator, "inputs")]
+    output_names = [name for name, _ in plant_units(actuator, "outputs")]
+    rows = []
+    for k in range(n + 1):
+        t = k * h
+        y = plant.measurements()
+        F_ref = scenario.reference(t)
+        _check(actuator, t, y)
+        with np.errstate(over="ignore", invalid="ignore"):
+            inputs, internal = step(controllers, F_ref, y)
+        if not all(math.isfinite(v) for v in (*inputs.values(), *internal.values())):
+            raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: controller signals "
+                                    f"not finite ({ {name: float(v) for name, v in (inputs | internal).items()} })")
+        plant.set_inputs(inputs)
+        y = plant.measurements()        # power with the inputs now applied
+        rows.append((t, F_ref, *(internal[c] for c in internal_names), *(inputs[c] for c in input_names),
+                     *(y[c] for c in output_names)))
+        if k < n:
+            try:
+                plant.do_step(h)
+            except IntegrationError as err:
+                raise ClosedLoopFailure(f"{actuator} plant integration failed at t = {t:.4f} s: {err}") from err
+    columns = (["time [s]", "F_ref [N]"] + [f"{name} [{unit}]" for name, unit in _internal_units(actuator)]
+               + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "inputs")]
+               + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "outputs")])
+    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns))
+
+
+def plant_units(actuator: str, which: str) -> tuple[tuple[str, str], ...]:
+    """(name, unit) of the plant's 'inputs' or 'outputs' (the reference model's names)."""
+    return getattr(equations(actuator), which)
+
+
+def _internal_units(actuator: str) -> tuple[tuple[str, str], ...]:
+    if actuator == "EHB":
+        return (("u_ctrl", "1"),)
+    return (("omega_ref", "rad/s"), ("I_ref", "A"))
+
+
+def _motor_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float],
+                friction: FrictionFeedforward | None, approach: ClearanceApproach):
+    current, speed, force = controllers
+    error = F_ref - y["F_cl"]
+    if approach.active(F_ref, y["F_cl"]):
+        force.reset()
+        omega_ref = approach.omega_approach
+    else:
+        _, omega_ref = force.step(error)
+    I_ff = friction.current(error, y["F_cl"], y["omega_m"]) if friction else 0.0
+    _, I_ref = speed.step(omega_ref - y["omega_m"], I_ff)
+    _, V_in = current.step(I_ref - y["I_m"])
+    return {"V_in": V_in}, {"omega_ref": omega_ref, "I_ref": I_ref}
+
+
+def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float]):
+    (force,) = controllers
+    error = F_ref - y["F_cl"]
+    u, u_b = force.step(error)
+    if abs(error) < EHB_DEADBAND:       # Fig. 5: hold the pressure with both valves closed
+        return {"u_b": 0.0, "u_d": 0.0}, {"u_ctrl": u}
+    return {"u_b": u_b, "u_d": 1.0 - u_b}, {"u_ctrl": u}
+
+
+def _check(actuator: str, t: float, y: Mapping[str, float]) -> None:
+    values = np.array(list(y.values()), dtype=float)
+    if not np.all(np.isfinite(values)):
+        raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: non-finite signal(s) "
+                                f"{[k for k, v in y.items() if not math.isfinite(v)]}")
+    if abs(y["F_cl"]) > FORCE_LIMIT:
+        raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: F_cl = {y['F_cl']:.4g} N "
+                                f"beyond {FORCE_LIMIT:g} N")
