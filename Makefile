@@ -37,6 +37,10 @@ COMPILER ?= auto
 fmus: $(STAMP) system-packages
 	$(PY) -m orchestrator.fmubuild --compiler $(COMPILER)
 
+# Figures 6 and 8-13 and results/closed_loop.csv for Table 1's parameter sets.
+figures: $(STAMP)
+	$(PY) -m orchestrator figures --output results
+
 optimize: $(STAMP)
 	@echo "make optimize: the optimization drivers are not there yet (issue 5)." >&2; exit 2
 

@@ -1,47 +1,95 @@
-"""The closed-loop table: 3 actuators x Table 1's 3 sets x (step, ramp), with the paper's energies."""
+"""Closed-loop cases (actuator x parameter set x scenario), their metrics table and figures.
+
+A case is one closed-loop run of ``closed_loop.run``. ``run_cases`` runs many in worker processes;
+``metrics_table`` turns the runs into the table of Tables 2-3 with the paper's energies beside ours;
+``write_closed_loop_results`` writes ``closed_loop.csv`` and Figures 8-13.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from itertools import product
+from pathlib import Path
+from typing import Mapping
 
 import pandas as pd
 
 from . import ACTUATORS
-from .closed_loop import ClosedLoopFailure, run
+from .closed_loop import ClosedLoopFailure, ClosedLoopRun, run
 from .metrics import metrics
 from .paper import paper_energy
 from .parameters import PARAMETER_SETS, parameter_set
 from .scenarios import SCENARIOS
 
 
-def closed_loop_row(actuator: str, set_name: str, scenario: str) -> dict:
-    """One row of the table; a diverged run has status 'failed: <reason>' and no numbers."""
-    row = {"actuator": actuator, "parameter_set": set_name, "scenario": scenario}
+@dataclass(frozen=True)
+class Case:
+    """One closed-loop run to make: ``params`` are complete physical parameters (SI)."""
+
+    actuator: str
+    set_name: str
+    scenario: str
+    params: Mapping[str, float]
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """A case and its run, or the reason it failed (never a number for a failed run)."""
+
+    case: Case
+    run: ClosedLoopRun | None
+    failure: str = ""
+
+
+def table1_cases(actuators=ACTUATORS, sets=PARAMETER_SETS, scenarios=tuple(SCENARIOS)) -> list[Case]:
+    """The paper's cases: every actuator with Table 1's sets, step and ramp."""
+    return [Case(a, s, sc, parameter_set(a, s)) for a, s, sc in product(actuators, sets, scenarios)]
+
+
+def run_case(case: Case) -> CaseResult:
     try:
-        m = metrics(run(actuator, parameter_set(actuator, set_name), SCENARIOS[scenario]))
+        return CaseResult(case, run(case.actuator, case.params, SCENARIOS[case.scenario]))
     except ClosedLoopFailure as failure:
-        row["status"] = f"failed: {failure}"
-    else:
-        row.update(dataclasses.asdict(m), status="ok")
-    row["paper_E_usage_J"] = paper_energy(scenario, actuator, set_name)
-    return row
+        return CaseResult(case, None, str(failure))
 
 
-def closed_loop_table(workers: int = 2) -> pd.DataFrame:
-    """All 18 runs (in ``workers`` processes)."""
-    cases = list(product(ACTUATORS, PARAMETER_SETS, SCENARIOS))
+def run_cases(cases: list[Case], workers: int = 2) -> list[CaseResult]:
+    """Run ``cases`` in ``workers`` processes (1: in this process), in order."""
+    if workers == 1:
+        return [run_case(c) for c in cases]
     with ProcessPoolExecutor(workers) as pool:
-        rows = list(pool.map(closed_loop_row, *zip(*cases)))
-    return pd.DataFrame(rows)
+        return list(pool.map(run_case, cases))
 
 
-def write_closed_loop_csv(path: str = "results/closed_loop.csv", workers: int = 2) -> pd.DataFrame:
-    """Run the 18 cases and write them to ``path`` (columns as the issue lists, plus E_drawn_J and status)."""
-    from pathlib import Path
+def metrics_table(results: list[CaseResult]) -> pd.DataFrame:
+    """One row per case: the metrics (or the failure) and the paper's energy where it gives one."""
+    rows = []
+    for r in results:
+        row = {"actuator": r.case.actuator, "parameter_set": r.case.set_name, "scenario": r.case.scenario}
+        if r.run is None:
+            row["status"] = f"failed: {r.failure}"
+        else:
+            row.update(dataclasses.asdict(metrics(r.run)), status="ok")
+        row["paper_E_usage_J"] = paper_energy(r.case.scenario, r.case.actuator, r.case.set_name)
+        rows.append(row)
+    columns = ["actuator", "parameter_set", "scenario", "E_usage_J", "max_power_W", "settling_time_s",
+               "overshoot_pct", "paper_E_usage_J", "E_drawn_J", "status"]
+    return pd.DataFrame(rows).reindex(columns=columns)
 
-    table = closed_loop_table(workers)
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(path, index=False)
+
+def write_closed_loop_results(directory: Path | str = "results", cases: list[Case] | None = None,
+                              workers: int = 2, table_name: str = "closed_loop.csv") -> pd.DataFrame:
+    """Run ``cases`` (default: Table 1's), write the table and Figures 8-13 into ``directory``."""
+    from .figures import write_closed_loop_figures
+
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    results = run_cases(cases or table1_cases(), workers)
+    table = metrics_table(results)
+    tmp = directory / (table_name + ".tmp")
+    table.to_csv(tmp, index=False)
+    tmp.replace(directory / table_name)
+    write_closed_loop_figures(results, directory)
     return table
