@@ -41,8 +41,13 @@ fmus: $(STAMP) system-packages
 figures: $(STAMP)
 	$(PY) -m orchestrator figures --output results
 
-optimize: $(STAMP)
-	@echo "make optimize: the optimization drivers are not there yet (issue 5)." >&2; exit 2
+# Both optimizations for the three actuators, Tables 1-3, Figures 8-13 with our sets, the Pareto
+# fronts and results/report.md. QUICK=1: small budgets; WORKERS=N local processes; SCHEDULER=tcp://...
+# a Dask cluster; SEED=N. Interrupted runs resume from results/optimization/*.jsonl.
+WORKERS ?= 2
+optimize: fmus
+	$(PY) -m orchestrator optimize --output results --workers $(WORKERS) $(if $(QUICK),--quick) \
+		$(if $(SCHEDULER),--scheduler $(SCHEDULER)) $(if $(SEED),--seed $(SEED))
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

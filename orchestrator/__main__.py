@@ -51,12 +51,26 @@ def main(argv: list[str] | None = None) -> int:
     fig = commands.add_parser("figures", help="Figures 6 and 8-13 and closed_loop.csv for Table 1's sets")
     fig.add_argument("--output", type=Path, default=Path("results"), help="directory (default results/)")
     fig.add_argument("--workers", type=int, default=2)
+    opt = commands.add_parser("optimize", help="both optimizations per actuator, Tables 1-3, figures, report")
+    opt.add_argument("--output", type=Path, default=Path("results"), help="directory (default results/)")
+    opt.add_argument("--quick", action="store_true", help="small budgets (what the tests run)")
+    opt.add_argument("--workers", type=int, default=2, help="local worker processes")
+    opt.add_argument("--scheduler", help="Dask scheduler address (tcp://host:port) instead of local workers")
+    opt.add_argument("--seed", type=int, help="search seed (default: the budget's)")
+    opt.add_argument("--actuator", action="append", choices=ACTUATORS, help="restrict to these (repeatable)")
     args = parser.parse_args(argv)
     try:
         if args.command == "simulate":
             result = simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output)
             for key, value in result.items():
                 print(f"{key:>16} = {value:.6g}")
+        elif args.command == "optimize":
+            from .optimize import run_optimizations
+
+            summary = run_optimizations(args.output, quick=args.quick, workers=args.workers,
+                                        scheduler=args.scheduler, seed=args.seed,
+                                        actuators=tuple(args.actuator or ACTUATORS))
+            print(f"optimization finished in {summary['total_wall_s']:.1f} s; see {args.output}/report.md")
         else:
             from .control.figures import write_bode_figures
             from .results import write_closed_loop_results

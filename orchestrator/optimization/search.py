@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
@@ -113,13 +113,15 @@ class Evaluator:
 
 
 def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = SearchSettings(), *,
-             workers: int = 1, scheduler: str | None = None, progress: bool = True) -> SearchResult:
+             start: Mapping[str, float] | None = None, workers: int = 1, scheduler: str | None = None,
+             progress: bool = True) -> SearchResult:
     """Minimize ``problem`` from a fresh start or resuming ``log_path``.
 
-    ``workers`` > 1 evaluates in that many local processes; ``scheduler`` (a Dask address) uses a
-    Dask cluster instead. The same seed and settings give the same result whatever the back end.
+    ``start`` (parameter values) joins the initial population, so the search never ends worse
+    than it. ``workers`` > 1 evaluates in that many local processes; ``scheduler`` (a Dask address)
+    uses a Dask cluster instead. The same seed and settings give the same result whatever the back end.
     """
-    start = time.perf_counter()
+    began = time.perf_counter()
     log = EvaluationLog(log_path)
     backend = make_backend(workers, scheduler)
     d = problem.space.dimension
@@ -130,7 +132,8 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
         de = differential_evolution(
             evaluator.single, bounds=[(0.0, 1.0)] * d, seed=settings.seed, maxiter=settings.maxiter,
             popsize=settings.popsize, tol=settings.tol, updating="deferred", workers=evaluator,
-            polish=False, init="latinhypercube")
+            polish=False, init="latinhypercube",
+            x0=None if start is None else problem.space.to_unit(start))
         if settings.polish_evaluations > 0:
             minimize(evaluator.single, de.x, method="Powell", bounds=[(0.0, 1.0)] * d,
                      options={"maxfev": settings.polish_evaluations, "xtol": 1e-4, "ftol": 1e-6})
@@ -144,4 +147,4 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
         raise RuntimeError(f"{problem.name}: every one of {len(asked)} evaluations failed, e.g. {reasons}")
     best = min(ok, key=lambda r: (r.cost, r.key))
     return SearchResult(problem.name, dict(best.params), best.cost, best, len(asked), evaluator.new,
-                        sum(not r.ok for r in asked), time.perf_counter() - start, asdict(settings))
+                        sum(not r.ok for r in asked), time.perf_counter() - began, asdict(settings))

@@ -1,0 +1,94 @@
+"""`make optimize`: both optimizations for every actuator, then the step and ramp for every set.
+
+For each actuator: the TF-based search (Eq 24) from Table 1's initial set, then the nonlinear
+search (Eq 26) started from the TF-based result, both over Table 1's parameters and bounds.
+Every evaluation is logged under ``results/optimization/`` as it finishes; running again with the
+same seed resumes from those logs and ends with the same tables.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from . import ACTUATORS
+from .objectives import NonlinearWeights, TFWeights, objective
+from .optimization.search import Problem, SearchResult, SearchSettings, optimize
+from .optimization.space import ParameterSpace
+from .parameters import check_values, parameter_set, parameters
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Search settings of the two optimizations."""
+
+    tf: SearchSettings
+    nonlinear: SearchSettings
+
+
+FULL = Budget(tf=SearchSettings(seed=1, maxiter=40, popsize=8, polish_evaluations=60),
+              nonlinear=SearchSettings(seed=1, maxiter=6, popsize=4, polish_evaluations=30))
+QUICK = Budget(tf=SearchSettings(seed=1, maxiter=3, popsize=3, polish_evaluations=6),
+               nonlinear=SearchSettings(seed=1, maxiter=0, popsize=2, polish_evaluations=0))
+
+
+def search_space(actuator: str) -> ParameterSpace:
+    """Table 1's parameters of ``actuator`` and their bounds."""
+    table = [p for p in parameters(actuator).values() if p.optimized]
+    return ParameterSpace(tuple(p.name for p in table), tuple(p.lower for p in table),
+                          tuple(p.upper for p in table))
+
+
+@dataclass
+class ActuatorOptimum:
+    """What the two searches found for one actuator."""
+
+    actuator: str
+    tf: SearchResult
+    nonlinear: SearchResult
+
+    def parameter_sets(self) -> dict[str, dict[str, float]]:
+        """Complete parameter sets 'ours_tf' and 'ours_nl'."""
+        return {"ours_tf": check_values(self.actuator, self.tf.params),
+                "ours_nl": check_values(self.actuator, self.nonlinear.params)}
+
+
+def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, workers: int = 2,
+                      scheduler: str | None = None, tf_weights: TFWeights = TFWeights(),
+                      nonlinear_weights: NonlinearWeights = NonlinearWeights(),
+                      progress: bool = True) -> ActuatorOptimum:
+    """TF-based search from the initial set, then the nonlinear search from its result."""
+    space = search_space(actuator)
+    initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
+    tf_problem = Problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
+    tf = optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
+                  workers=workers, scheduler=scheduler, progress=progress)
+    nl_problem = Problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
+    nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
+                         start=tf.params, workers=workers, scheduler=scheduler, progress=progress)
+    return ActuatorOptimum(actuator, tf, nonlinear)
+
+
+def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, workers: int = 2,
+                      scheduler: str | None = None, seed: int | None = None,
+                      actuators=ACTUATORS, progress: bool = True) -> dict:
+    """Everything `make optimize` does; returns a summary (also written to optimization/summary.json)."""
+    from .report import write_report
+
+    out_dir = Path(out_dir)
+    budget = QUICK if quick else FULL
+    if seed is not None:
+        budget = Budget(*(SearchSettings(**{**asdict(s), "seed": seed}) for s in (budget.tf, budget.nonlinear)))
+    log_dir = out_dir / ("optimization_quick" if quick else "optimization")
+    log_dir.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    optima = [optimize_actuator(a, log_dir, budget, workers=workers, scheduler=scheduler, progress=progress)
+              for a in actuators]
+    search_s = time.perf_counter() - start
+    summary = write_report(out_dir, optima, log_dir, workers=workers)
+    summary.update(search_wall_s=search_s, total_wall_s=time.perf_counter() - start, quick=quick,
+                   workers=workers, budget=asdict(budget))
+    (log_dir / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
+    return summary
