@@ -118,9 +118,7 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
     if actuator == "EHB":
         step = _ehb_step
     else:
-        friction = (FrictionFeedforward(p["C"], p["G"], p["tau_s"], p["omega_s"], p["j"], p["K_t"])
-                    if compensate_friction else None)
-        approach = ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p))
+        friction, approach = motor_aids(actuator, p, compensate_friction)
         step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
     internal_names = [name for name, _ in _internal_units(actuator)]
     input_names = [name for name, _ in plant_units(actuator, "inputs")]
@@ -145,10 +143,22 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
                 plant.do_step(h)
             except IntegrationError as err:
                 raise ClosedLoopFailure(f"{actuator} plant integration failed at t = {t:.4f} s: {err}") from err
-    columns = (["time [s]", "F_ref [N]"] + [f"{name} [{unit}]" for name, unit in _internal_units(actuator)]
-               + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "inputs")]
-               + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "outputs")])
-    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns))
+    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=frame_columns(actuator)))
+
+
+def frame_columns(actuator: str) -> list[str]:
+    """Columns of a run's frame: time, F_ref, the internal signals, the plant inputs and outputs."""
+    return (["time [s]", "F_ref [N]"] + [f"{name} [{unit}]" for name, unit in _internal_units(actuator)]
+            + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "inputs")]
+            + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "outputs")])
+
+
+def motor_aids(actuator: str, p: Mapping[str, float],
+               compensate_friction: bool = True) -> tuple[FrictionFeedforward | None, ClearanceApproach]:
+    """The friction feed-forward (None when not compensated) and clearance approach of a motor actuator."""
+    friction = (FrictionFeedforward(p["C"], p["G"], p["tau_s"], p["omega_s"], p["j"], p["K_t"])
+                if compensate_friction else None)
+    return friction, ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p))
 
 
 def plant_units(actuator: str, which: str) -> tuple[tuple[str, str], ...]:

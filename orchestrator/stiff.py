@@ -21,6 +21,11 @@ TABLEAU = np.array([[GAMMA, 0.0, 0.0],
                     [_B1, _B2, GAMMA]])
 """Butcher matrix A (b = last row, c = row sums: gamma, (1 + gamma)/2, 1)."""
 
+TOLERANCE = 1e-8
+"""Newton stops when every correction is below TOLERANCE times its state's scale."""
+MAX_ITERATIONS = 6
+"""Newton iterations per stage before the step counts as not converging."""
+
 Rhs = Callable[[np.ndarray], np.ndarray]
 
 
@@ -34,8 +39,8 @@ class Sdirk3:
 
     scale: np.ndarray
     """Typical magnitude of each state; Newton stops when every correction is below tol * scale."""
-    tol: float = 1e-8
-    max_iter: int = 6
+    tol: float = TOLERANCE
+    max_iter: int = MAX_ITERATIONS
     _J: np.ndarray | None = field(default=None, init=False, repr=False)
     _M_inv: np.ndarray | None = field(default=None, init=False, repr=False)
     _h: float = field(default=0.0, init=False, repr=False)

@@ -1,0 +1,89 @@
+within BrakeByWire.Control;
+block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current loops, friction feed-forward and clearance approach"
+  parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period (20 kHz)";
+  parameter Integer n_current(min=1) = 2 "Order of the current controller (maximum; padded with zeros)";
+  parameter Integer n_speed(min=1) = 12 "Order of the speed controller (maximum; padded with zeros)";
+  parameter Integer n_force(min=1) = 14 "Order of the force controller (maximum; padded with zeros)";
+  parameter Real[n_current, n_current] A_current = zeros(n_current, n_current) "Current controller: state matrix";
+  parameter Real[n_current] B_current = zeros(n_current) "Current controller: input matrix";
+  parameter Real[n_current] C_current = zeros(n_current) "Current controller: output matrix";
+  parameter Real D_current = 0 "Current controller: feed-through [V/A]";
+  parameter Real k_aw_current = 0 "Current controller: anti-windup gain [A/V]";
+  parameter Real[n_speed, n_speed] A_speed = zeros(n_speed, n_speed) "Speed controller: state matrix";
+  parameter Real[n_speed] B_speed = zeros(n_speed) "Speed controller: input matrix";
+  parameter Real[n_speed] C_speed = zeros(n_speed) "Speed controller: output matrix";
+  parameter Real D_speed = 0 "Speed controller: feed-through [A.s/rad]";
+  parameter Real k_aw_speed = 0 "Speed controller: anti-windup gain [rad/(A.s)]";
+  parameter Real[n_force, n_force] A_force = zeros(n_force, n_force) "Force controller: state matrix";
+  parameter Real[n_force] B_force = zeros(n_force) "Force controller: input matrix";
+  parameter Real[n_force] C_force = zeros(n_force) "Force controller: output matrix";
+  parameter Real D_force = 0 "Force controller: feed-through [rad/(N.s)]";
+  parameter Real V_max(unit="V", min=0) = 42 "Supply voltage limit";
+  parameter Real I_max(unit="A", min=0) = 25 "Motor current limit";
+  parameter Real omega_approach(unit="rad/s") = 0 "Motor speed that closes the clearance at the approach speed";
+  parameter Boolean compensate_friction = true "Add the friction feed-forward current to the speed loop";
+  parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
+  parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Growth of the friction levels with the clamp force, Eq 10d";
+  parameter Real tau_s(unit="N.m", min=0) = 0.0379 "Static friction torque at no load";
+  parameter Real omega_s(unit="rad/s", min=0) = 0.5 "Stribeck speed";
+  parameter Real j(unit="1", min=0) = 2 "Stribeck shape exponent";
+  parameter Real K_t(unit="N.m/A", min=0) = 0.0697 "Motor torque constant";
+  parameter Real band(unit="N", min=0) = 100 "Force error over which the friction feed-forward reaches its full value";
+  BrakeByWire.Interfaces.RealInput F_ref(unit="N") "Clamp-force reference"
+    annotation (Placement(transformation(extent={{-140,60},{-100,100}})));
+  BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
+    annotation (Placement(transformation(extent={{-140,10},{-100,50}})));
+  BrakeByWire.Interfaces.RealInput omega_m(unit="rad/s") "Measured motor speed"
+    annotation (Placement(transformation(extent={{-140,-50},{-100,-10}})));
+  BrakeByWire.Interfaces.RealInput I_m(unit="A") "Measured motor current"
+    annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
+  BrakeByWire.Interfaces.RealOutput V_in(unit="V") "Motor voltage (limited)"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  BrakeByWire.Interfaces.RealOutput omega_ref(unit="rad/s") "Speed reference"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  BrakeByWire.Interfaces.RealOutput I_ref(unit="A") "Current reference (limited)"
+    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+  BrakeByWire.Control.SampledStateSpace force(n=n_force, Ts=Ts, A=A_force, B=B_force, C=C_force, D=D_force, k_aw=0)
+    "Force controller (no limit)";
+  BrakeByWire.Control.SampledStateSpace speed(n=n_speed, Ts=Ts, A=A_speed, B=B_speed, C=C_speed, D=D_speed,
+    k_aw=k_aw_speed) "Speed controller";
+  BrakeByWire.Control.SampledStateSpace current(n=n_current, Ts=Ts, A=A_current, B=B_current, C=C_current,
+    D=D_current, k_aw=k_aw_current) "Current controller";
+  BrakeByWire.Control.Limiter currentLimit(lower=-I_max, upper=I_max) "Current limit on the speed controller's output";
+  BrakeByWire.Control.Limiter voltageLimit(lower=-V_max, upper=V_max) "Voltage limit on the current controller's output";
+  BrakeByWire.Control.FrictionFeedforward friction(C=C, G=G, tau_s=tau_s, omega_s=omega_s, j=j, K_t=K_t, band=band)
+    "Friction feed-forward current";
+  BrakeByWire.Control.ClearanceApproach approach(Ts=Ts) "Clearance approach at a fixed pad speed";
+equation
+  approach.F_ref = F_ref;
+  approach.F_cl = F_cl;
+  force.e = F_ref - F_cl;
+  force.u_ff = 0;
+  force.u_sat = force.u;
+  force.hold = approach.active;
+  omega_ref = if approach.active then omega_approach else force.u;
+  friction.e_F = F_ref - F_cl;
+  friction.F_cl = F_cl;
+  friction.omega = omega_m;
+  speed.e = omega_ref - omega_m;
+  speed.u_ff = if compensate_friction then friction.I_ff else 0;
+  speed.hold = false;
+  currentLimit.u = speed.u;
+  speed.u_sat = currentLimit.y;
+  I_ref = currentLimit.y;
+  current.e = I_ref - I_m;
+  current.u_ff = 0;
+  current.hold = false;
+  voltageLimit.u = current.u;
+  current.u_sat = voltageLimit.y;
+  V_in = voltageLimit.y;
+  annotation (Documentation(info="<html>
+<p><code>orchestrator.closed_loop._motor_step</code> as a block: while the clearance approach is active the
+speed reference is <code>omega_approach</code> and the force controller is held at zero; otherwise it is the
+force controller's output. The speed controller adds the friction feed-forward and is limited to
+<code>+/-I_max</code>; the current controller is limited to <code>+/-V_max</code>; both feed their excess back
+through their anti-windup gains. The matrices are those of
+<code>orchestrator.control.discrete.sampled_controllers</code>, padded with zeros to the orders here.</p></html>"),
+    Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,40},{90,-40}}, textString="F-w-I")}));
+end MotorController;
