@@ -17,7 +17,8 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-test: $(STAMP) system-packages
+# The tests use the FMUs `make fmus` writes (the fast closed loop and the optimization run on them).
+test: $(STAMP) system-packages fmus
 	$(PY) -m pytest
 
 # Debian packages the FMU build links: SUNDIALS CVODE (static archives) for the Co-Simulation
@@ -49,8 +50,16 @@ optimize: fmus
 	$(PY) -m orchestrator optimize --output results --workers $(WORKERS) $(if $(QUICK),--quick) \
 		$(if $(SCHEDULER),--scheduler $(SCHEDULER)) $(if $(SEED),--seed $(SEED))
 
+# Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
+bench: fmus
+	$(PY) -m orchestrator.bench --json results/bench.json
+
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
 
-distclean: clean
+dist# Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
+bench: fmus
+	$(PY) -m orchestrator.bench --json results/bench.json
+
+clean: clean
 	rm -rf $(VENV) *.egg-info

@@ -8,7 +8,8 @@ from V_in (EHB: u_b) to the clamp force, the same linear model the controllers a
 
 Nonlinear (Section 2.3.2, Eq 26):
     alpha_1 E_usage + alpha_2 max P_usage + alpha_3 T_s + alpha_4 OS%
-on the closed loop following the 10 kN step for 2 s, controllers redesigned for every candidate.
+on the closed loop following the 10 kN step for 2 s, controllers redesigned for every candidate;
+the loop runs on the fast path (``orchestrator.fastloop``: compiled master over the plant FMU).
 
 Each term is divided by its value at the initial set (or by NORMALIZATION_FLOOR where that value
 is smaller), so the initial set costs the sum of the weights of its nonzero terms. Both objectives are picklable callables (for worker processes) returning
@@ -26,7 +27,7 @@ import control as ct
 import numpy as np
 import scipy.linalg
 
-from .closed_loop import run
+from . import fastloop
 from .control import plants
 from .control.cascade import design
 from .metrics import metrics
@@ -112,7 +113,7 @@ def tf_terms(actuator: str, params: Mapping[str, float]) -> tuple[dict[str, floa
 
 def nonlinear_terms(actuator: str, params: Mapping[str, float]) -> tuple[dict[str, float], dict[str, float]]:
     """Raw terms of Eq 26 from the 10 kN step, and every metric of the run."""
-    m = metrics(run(actuator, check_values(actuator, dict(params)), scenario("step")))
+    m = metrics(fastloop.run(actuator, check_values(actuator, dict(params)), scenario("step")))
     terms = {"energy": m.E_usage_J, "max_power": m.max_power_W, "settling_time": m.settling_time_s,
              "overshoot": m.overshoot_pct}
     return terms, dataclasses.asdict(m)

@@ -1,6 +1,7 @@
 """Closed-loop cases (actuator x parameter set x scenario), their metrics table and figures.
 
-A case is one closed-loop run of ``closed_loop.run``. ``run_cases`` runs many in worker processes;
+A case is one closed-loop run on the fast path (``fastloop.run``, the compiled master over the
+plant FMU, which agrees with ``closed_loop.run`` on the reference plant; tests/test_fastloop.py). ``run_cases`` runs many in worker processes;
 ``metrics_table`` turns the runs into the table of Tables 2-3 with the paper's energies beside ours;
 ``write_closed_loop_results`` writes ``closed_loop.csv`` and Figures 8-13.
 """
@@ -17,7 +18,8 @@ from typing import Mapping
 import pandas as pd
 
 from . import ACTUATORS
-from .closed_loop import ClosedLoopFailure, ClosedLoopRun, run
+from . import fastloop
+from .closed_loop import ClosedLoopFailure, ClosedLoopRun
 from .metrics import metrics
 from .paper import paper_energy
 from .parameters import PARAMETER_SETS, parameter_set
@@ -50,7 +52,7 @@ def table1_cases(actuators=ACTUATORS, sets=PARAMETER_SETS, scenarios=tuple(SCENA
 
 def run_case(case: Case) -> CaseResult:
     try:
-        return CaseResult(case, run(case.actuator, case.params, SCENARIOS[case.scenario]))
+        return CaseResult(case, fastloop.run(case.actuator, case.params, SCENARIOS[case.scenario]))
     except ClosedLoopFailure as failure:
         return CaseResult(case, None, str(failure))
 

@@ -1,0 +1,161 @@
+"""Benchmark of one nonlinear evaluation per actuator: the fast closed loop vs the reference loop.
+
+An evaluation is what the nonlinear optimization (issue 5) does per candidate: the controller
+redesign, the 2 s closed loop on the 10 kN step and the metrics. Two paths:
+
+* ``fast``: ``orchestrator.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
+* ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
+
+``evaluations()`` times each (median, min, max of several runs, after one warm-up run that
+builds the kernel and opens the FMU), splits the fast path's time into design, kernel and the
+rest, and measures the accuracy of the fast path against the reference (largest deviation of
+F_cl, P_usage and E_usage as % of peak, and the metrics side by side). Run it with
+``python -m orchestrator.bench`` (``--json results/bench.json`` to write the records).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import ACTUATORS, closed_loop, fastloop
+from .control.cascade import design
+from .control.discrete import sampled_controllers
+from .metrics import metrics
+from .parameters import parameter_set
+from .scenarios import SCENARIOS
+
+SIGNALS = ("F_cl [N]", "P_usage [W]", "E_usage [J]")
+"""Signals whose deviation is reported, as % of the reference's peak |value|."""
+
+
+def _timed(function: Callable[[], object], runs: int) -> tuple[list[float], object]:
+    times, result = [], None
+    for _ in range(runs):
+        start = time.perf_counter()
+        result = function()
+        times.append(time.perf_counter() - start)
+    return times, result
+
+
+def _record(actuator: str, path: str, times: list[float]) -> dict:
+    return {"actuator": actuator, "path": path, "median_s": statistics.median(times), "min_s": min(times),
+            "max_s": max(times), "runs": len(times)}
+
+
+def evaluations(actuators=ACTUATORS, fast_runs: int = 20, reference_runs: int = 3,
+                parameter_set_name: str = "initial") -> dict:
+    """Time and compare both paths per actuator; returns {'evaluation', 'accuracy', 'profile'} records."""
+    scenario = SCENARIOS["step"]
+    evaluation, accuracy, profile = [], [], []
+    for actuator in actuators:
+        p = parameter_set(actuator, parameter_set_name)
+        fast = lambda: metrics(fastloop.run(actuator, p, scenario))                       # noqa: E731
+        reference = lambda: metrics(closed_loop.run(actuator, p, scenario))               # noqa: E731
+        fast()                                                     # warm-up: kernel build, FMU open
+        fast_times, fast_metrics = _timed(fast, fast_runs)
+        reference_times, reference_metrics = _timed(reference, reference_runs)
+        records = [_record(actuator, "fast", fast_times), _record(actuator, "reference", reference_times)]
+        for r in records:
+            r["speedup_vs_reference"] = records[1]["median_s"] / r["median_s"]
+        evaluation += records
+        accuracy.append(_accuracy(actuator, p, fast_metrics, reference_metrics))
+        profile.append(_profile(actuator, p, fast_runs))
+    return {"evaluation": evaluation, "accuracy": accuracy, "profile": profile}
+
+
+def _accuracy(actuator, p, fast_metrics, reference_metrics) -> dict:
+    scenario = SCENARIOS["step"]
+    f = fastloop.run(actuator, p, scenario).frame
+    r = closed_loop.run(actuator, p, scenario).frame
+    deviation = {f"{name.split(' ')[0]}_dev_pct_of_peak":
+                 float(np.max(np.abs(f[name].to_numpy() - r[name].to_numpy())) / np.max(np.abs(r[name].to_numpy())) * 100)
+                 for name in SIGNALS}
+    return {"actuator": actuator, **deviation,
+            **{f"fast_{k}": v for k, v in asdict(fast_metrics).items()},
+            **{f"reference_{k}": v for k, v in asdict(reference_metrics).items()}}
+
+
+def _profile(actuator, p, runs: int) -> dict:
+    """Where the fast path's time goes: design and discretization, the C kernel, the rest
+    (problem packing, DataFrame, metrics), medians over ``runs``."""
+    scenario = SCENARIOS["step"]
+    design_times, kernel_times, total_times, work = [], [], [], None
+    for _ in range(runs):
+        start = time.perf_counter()
+        sampled_controllers(design(actuator, p))
+        design_times.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        result, work = fastloop.simulate(actuator, p, scenario)
+        metrics(result)
+        total_times.append(time.perf_counter() - start)
+        kernel_times.append(work.kernel_s)
+    design_s, kernel_s = statistics.median(design_times), statistics.median(kernel_times)
+    return {"actuator": actuator, "design_s": design_s, "kernel_s": kernel_s,
+            "rest_s": statistics.median(total_times) - design_s - kernel_s, "rhs_evaluations": work.rhs_evaluations,
+            "jacobian_evaluations": work.jacobian_evaluations, "state_events": work.state_events,
+            "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6}
+
+
+def machine() -> dict:
+    """Cores, Python and the versions the numbers depend on."""
+    import os
+    import control
+    import fmpy
+    return {"cores": os.cpu_count(), "python": platform.python_version(), "numpy": np.__version__,
+            "control": control.__version__, "fmpy": fmpy.__version__, "platform": platform.platform()}
+
+
+def table(results: dict) -> str:
+    """The records side by side as readable text."""
+    lines = [f"{'actuator':8} {'path':10} {'median s':>9} {'min s':>8} {'max s':>8} {'runs':>5} {'x ref':>7}"]
+    for r in results["evaluation"]:
+        lines.append(f"{r['actuator']:8} {r['path']:10} {r['median_s']:9.4f} {r['min_s']:8.4f} {r['max_s']:8.4f} "
+                     f"{r['runs']:5d} {r['speedup_vs_reference']:7.1f}")
+    lines.append("")
+    lines.append(f"{'actuator':8} {'F_cl dev %':>10} {'P dev %':>9} {'E dev %':>9}   "
+                 f"{'E_usage J fast/ref':>22} {'max P W fast/ref':>20} {'T_s s fast/ref':>17} {'OS % fast/ref':>15}")
+    for a in results["accuracy"]:
+        lines.append(f"{a['actuator']:8} {a['F_cl_dev_pct_of_peak']:10.2e} {a['P_usage_dev_pct_of_peak']:9.2e} "
+                     f"{a['E_usage_dev_pct_of_peak']:9.2e}   "
+                     f"{a['fast_E_usage_J']:10.4f}/{a['reference_E_usage_J']:<11.4f} "
+                     f"{a['fast_max_power_W']:9.3f}/{a['reference_max_power_W']:<10.3f} "
+                     f"{a['fast_settling_time_s']:8.5f}/{a['reference_settling_time_s']:<8.5f} "
+                     f"{a['fast_overshoot_pct']:7.4f}/{a['reference_overshoot_pct']:<7.4f}")
+    lines.append("")
+    lines.append(f"{'actuator':8} {'design s':>9} {'kernel s':>9} {'rest s':>8} {'RHS evals':>10} {'Jacobians':>10} "
+                 f"{'events':>7} {'us/RHS':>7}")
+    for q in results["profile"]:
+        lines.append(f"{q['actuator']:8} {q['design_s']:9.4f} {q['kernel_s']:9.4f} {q['rest_s']:8.4f} "
+                     f"{q['rhs_evaluations']:10d} {q['jacobian_evaluations']:10d} {q['state_events']:7d} "
+                     f"{q['kernel_us_per_rhs']:7.3f}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> dict:
+    """Print the benchmark table and return the records (and write them as JSON with --json)."""
+    parser = argparse.ArgumentParser(prog="python -m orchestrator.bench", description=__doc__.split("\n")[0])
+    parser.add_argument("--fast-runs", type=int, default=20)
+    parser.add_argument("--reference-runs", type=int, default=3)
+    parser.add_argument("--actuators", nargs="+", default=list(ACTUATORS), choices=ACTUATORS)
+    parser.add_argument("--json", type=Path, help="write the records (and the machine) to this file")
+    args = parser.parse_args(argv)
+    results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
+    results["machine"] = machine()
+    print(table(results))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(results, indent=2) + "\n")
+    return results
+
+
+if __name__ == "__main__":
+    main()

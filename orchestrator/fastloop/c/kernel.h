@@ -1,0 +1,79 @@
+/* The closed-loop kernel's interface to Python (orchestrator/fastloop/kernel.py mirrors it).
+ *
+ * One plant FMU (Model Exchange, loaded with dlopen) is opened once and run many times; a run is
+ * the whole fixed-rate closed loop of orchestrator/closed_loop.py: sampled controllers, input hold,
+ * SDIRK3 between samples, every sample recorded. Units are SI throughout.
+ */
+#ifndef BBW_KERNEL_H
+#define BBW_KERNEL_H
+
+#include <stddef.h>
+
+#define BBW_MAX_STATES 16
+#define BBW_MAX_INDICATORS 16
+#define BBW_MAX_OUTPUTS 8
+#define BBW_MAX_CONTROLLERS 3
+#define BBW_MAX_ORDER 32
+#define BBW_MESSAGE 512
+
+enum bbw_kind { BBW_VALVES = 0, BBW_MOTOR = 1 };
+
+/* Outcome of a run; status 0 is success, the others say where it stopped. */
+enum bbw_status {
+    BBW_OK = 0,
+    BBW_NONFINITE_MEASUREMENT = 1,  /* a plant output is NaN or infinite */
+    BBW_FORCE_LIMIT = 2,            /* |F_cl| beyond force_limit */
+    BBW_NONFINITE_CONTROL = 3,      /* a controller signal is NaN or infinite */
+    BBW_INTEGRATION_FAILED = 4,     /* Newton does not converge even on a tiny step */
+    BBW_FMU_ERROR = 5,              /* an FMI call returned an error (message holds the FMU's log) */
+    BBW_BAD_PROBLEM = 6             /* sizes beyond the kernel's limits */
+};
+
+typedef struct {
+    int kind;                       /* enum bbw_kind */
+    int n_steps;                    /* samples after t = 0: the run records n_steps + 1 rows */
+    double h;                       /* sample time [s] */
+    double target;                  /* final force reference [N] */
+    double ramp_rate;               /* [N/s]; infinite for a step */
+    int n_params;
+    const unsigned int *param_refs; /* value references and values set before initialization */
+    const double *param_values;
+    int n_inputs;                   /* V_in, or u_b and u_d */
+    const unsigned int *input_refs;
+    int n_outputs;                  /* F_cl, P_usage, E_usage, then I_m, omega_m (motor) or P_cyl */
+    const unsigned int *output_refs;
+    int n_states;
+    const double *state_scale;      /* typical magnitude of each FMU state (Newton tolerance) */
+    int n_controllers;              /* innermost first: current, speed, force; or force */
+    const double *controllers;      /* per controller: n, D, lower, upper, k_aw, A (n x n, row-major), B, C */
+    int friction_on;
+    double friction[6];             /* C, G, tau_s, omega_s, j, K_t of the LuGre feed-forward */
+    double friction_band;           /* [N] */
+    double omega_approach;          /* clearance approach speed [rad/s] */
+    double deadband;                /* EHB valves closed below this force error [N] */
+    double force_limit;             /* [N] */
+    double newton_tol;              /* Newton stops when every correction < tol * scale */
+    int newton_max_iter;
+} bbw_problem;
+
+typedef struct {
+    int status;                     /* enum bbw_status */
+    int step;                       /* sample index where the run stopped */
+    double values[BBW_MAX_OUTPUTS]; /* the offending signals (outputs, or internal and inputs) */
+    long rhs_evaluations;
+    long jacobian_evaluations;
+    long state_events;              /* steps split at a located event indicator crossing */
+    char message[BBW_MESSAGE];
+} bbw_outcome;
+
+typedef struct bbw_plant bbw_plant;
+
+/* Load the FMU's shared library and instantiate it for Model Exchange (an FMU without resources:
+ * the resource location is NULL); NULL with message set on failure. */
+bbw_plant *bbw_open(const char *library, const char *guid, int n_states, int n_indicators, char *message,
+                    size_t message_size);
+/* Run the closed loop; rows is (n_steps + 1) x n_columns, row-major: t, F_ref, internal, inputs, outputs. */
+int bbw_run(bbw_plant *plant, const bbw_problem *problem, double *rows, int n_columns, bbw_outcome *outcome);
+void bbw_close(bbw_plant *plant);
+
+#endif

@@ -1,0 +1,227 @@
+/* The fixed-rate closed loop of orchestrator/closed_loop.py, sample for sample.
+ *
+ * Controllers: SampledController.step of orchestrator/control/discrete.py (u = C x + D e + ff,
+ * u_sat = clip(u), x <- A x + B (e + k_aw (u_sat - u))). The cascade: closed_loop._motor_step
+ * (clearance approach, friction feed-forward, speed and current loops) or closed_loop._ehb_step
+ * (valve range and dead band). Order per sample k, as closed_loop.run: read the measurements,
+ * check them, run the controllers, apply the inputs, read the outputs again (power with the new
+ * inputs), record, integrate to the next sample with the inputs held.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sdirk.h"
+
+typedef struct {
+    int n;
+    double D, lower, upper, k_aw;
+    const double *A, *B, *C;
+    double x[BBW_MAX_ORDER];
+} controller;
+
+/* min(max(v, lower), upper) as Python evaluates it: a NaN stays NaN (C's fmin/fmax would drop it,
+ * hiding a diverged controller from the finiteness check). */
+static double clip(double v, double lower, double upper)
+{
+    v = lower > v ? lower : v;
+    return upper < v ? upper : v;
+}
+
+static void controller_reset(controller *c)
+{
+    memset(c->x, 0, sizeof c->x);
+}
+
+/* (u, u_sat) for input e; ff is added before the limiter. */
+static double controller_step(controller *c, double e, double ff, double *u_sat)
+{
+    int n = c->n;
+    double u = 0.0, next[BBW_MAX_ORDER];
+    for (int i = 0; i < n; i++) {
+        u += c->C[i] * c->x[i];
+    }
+    u = u + c->D * e + ff;
+    double s = clip(u, c->lower, c->upper);
+    double v = e + c->k_aw * (s - u);
+    for (int i = 0; i < n; i++) {
+        double sum = 0.0;
+        for (int j = 0; j < n; j++) {
+            sum += c->A[i * n + j] * c->x[j];
+        }
+        next[i] = sum + c->B[i] * v;
+    }
+    memcpy(c->x, next, sizeof(double) * (size_t)n);
+    *u_sat = s;
+    return u;
+}
+
+/* Unpack the controllers array (see kernel.h); nonzero when an order is beyond BBW_MAX_ORDER. */
+static int unpack(const bbw_problem *p, controller *c)
+{
+    const double *a = p->controllers;
+    for (int k = 0; k < p->n_controllers; k++) {
+        int n = (int)a[0];
+        if (n < 0 || n > BBW_MAX_ORDER) {
+            return 1;
+        }
+        c[k].n = n;
+        c[k].D = a[1];
+        c[k].lower = a[2];
+        c[k].upper = a[3];
+        c[k].k_aw = a[4];
+        c[k].A = a + 5;
+        c[k].B = c[k].A + n * n;
+        c[k].C = c[k].B + n;
+        controller_reset(&c[k]);
+        a = c[k].C + n;
+    }
+    return 0;
+}
+
+/* FrictionFeedforward.current: Stribeck friction over K_t, in the direction of the force error. */
+static double friction_current(const bbw_problem *p, double error, double force, double omega)
+{
+    const double *f = p->friction;   /* C, G, tau_s, omega_s, j, K_t */
+    double load = f[1] * (0.0 > force ? 0.0 : force);
+    double tau_c = f[0] + load, tau_s = f[2] + load;
+    double g = tau_c + (tau_s - tau_c) * exp(-pow(fabs(omega / f[3]), f[4]));
+    return g / f[5] * clip(error / p->friction_band, -1.0, 1.0);
+}
+
+enum { F_CL = 0, I_M = 3, OMEGA_M = 4 };   /* output order of kernel.h */
+
+typedef struct {
+    controller c[BBW_MAX_CONTROLLERS];
+    int touched;                    /* ClearanceApproach: first contact seen */
+} cascade;
+
+/* One sample of the controllers: inputs u and internal signals w (omega_ref, I_ref or u_ctrl). */
+static void control(const bbw_problem *p, cascade *k, double F_ref, const double *y, double *u, double *w)
+{
+    double error = F_ref - y[F_CL], sat;
+    if (p->kind == BBW_VALVES) {
+        w[0] = controller_step(&k->c[0], error, 0.0, &sat);
+        if (fabs(error) < p->deadband) {    /* Fig. 5: hold the pressure with both valves closed */
+            u[0] = 0.0;
+            u[1] = 0.0;
+        } else {
+            u[0] = sat;
+            u[1] = 1.0 - sat;
+        }
+        return;
+    }
+    double omega_ref, I_ref;
+    k->touched = k->touched || y[F_CL] > 0.0;
+    if (!k->touched && F_ref > 0.0) {
+        controller_reset(&k->c[2]);
+        omega_ref = p->omega_approach;
+    } else {
+        controller_step(&k->c[2], error, 0.0, &omega_ref);
+    }
+    double I_ff = p->friction_on ? friction_current(p, error, y[F_CL], y[OMEGA_M]) : 0.0;
+    controller_step(&k->c[1], omega_ref - y[OMEGA_M], I_ff, &I_ref);
+    controller_step(&k->c[0], I_ref - y[I_M], 0.0, &u[0]);
+    w[0] = omega_ref;
+    w[1] = I_ref;
+}
+
+static int all_finite(const double *v, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int stop(bbw_outcome *o, int status, int step, const double *values, int n)
+{
+    o->status = status;
+    o->step = step;
+    memcpy(o->values, values, sizeof(double) * (size_t)n);
+    return status;
+}
+
+static int fmu_failure(bbw_outcome *o, const bbw_plant *plant, int status)
+{
+    o->status = status;
+    snprintf(o->message, sizeof o->message, "%s", plant->log);
+    return status;
+}
+
+int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns, bbw_outcome *o)
+{
+    int valves = p->kind == BBW_VALVES;
+    int n_internal = valves ? 1 : 2;
+    int needed_outputs = valves ? F_CL + 1 : OMEGA_M + 1;
+    memset(o, 0, sizeof *o);
+    cascade k;
+    memset(&k, 0, sizeof k);
+    if (p->n_states != plant->n_states || p->n_outputs > BBW_MAX_OUTPUTS || p->n_outputs < needed_outputs ||
+        p->n_inputs != (valves ? 2 : 1) || p->n_controllers != (valves ? 1 : 3) ||
+        n_columns != 2 + n_internal + p->n_inputs + p->n_outputs || unpack(p, k.c)) {
+        snprintf(o->message, sizeof o->message, "problem sizes do not fit the kernel (states %d of %d, outputs %d, "
+                 "inputs %d, controllers %d, columns %d)", p->n_states, plant->n_states, p->n_outputs, p->n_inputs,
+                 p->n_controllers, n_columns);
+        o->status = BBW_BAD_PROBLEM;
+        return o->status;
+    }
+    long rhs_before = plant->rhs_evaluations;
+    double x[BBW_MAX_STATES], y[BBW_MAX_OUTPUTS], u[2] = {0.0, 0.0}, w[2], signals[4];
+    sdirk s;
+    sdirk_init(&s, plant, p);
+    int r = fmu_start(plant, p, x);        /* ends in event mode at t = 0 */
+    for (int step = 0; r == 0 && step <= p->n_steps; step++) {
+        double t = step * p->h;
+        o->step = step;
+        if ((r = fmu_outputs(plant, p, y))) {
+            break;
+        }
+        double ramp = p->ramp_rate * t;    /* Scenario.reference: min(rate t, target), or the step */
+        double F_ref = isinf(p->ramp_rate) || p->target < ramp ? p->target : ramp;
+        if (!all_finite(y, p->n_outputs)) {
+            r = stop(o, BBW_NONFINITE_MEASUREMENT, step, y, p->n_outputs);
+            break;
+        }
+        if (fabs(y[F_CL]) > p->force_limit) {
+            r = stop(o, BBW_FORCE_LIMIT, step, y, p->n_outputs);
+            break;
+        }
+        control(p, &k, F_ref, y, u, w);
+        memcpy(signals, w, sizeof(double) * (size_t)n_internal);
+        memcpy(signals + n_internal, u, sizeof(double) * (size_t)p->n_inputs);
+        if (!all_finite(signals, n_internal + p->n_inputs)) {
+            r = stop(o, BBW_NONFINITE_CONTROL, step, signals, n_internal + p->n_inputs);
+            break;
+        }
+        if ((r = fmu_set_inputs(plant, p, u)) || (r = fmu_outputs(plant, p, y))) {
+            break;
+        }
+        double *row = rows + (size_t)step * (size_t)n_columns;
+        row[0] = t;
+        row[1] = F_ref;
+        memcpy(row + 2, signals, sizeof(double) * (size_t)(n_internal + p->n_inputs));
+        memcpy(row + 2 + n_internal + p->n_inputs, y, sizeof(double) * (size_t)p->n_outputs);
+        if (step == p->n_steps) {
+            break;
+        }
+        if ((r = fmu_continuous(plant)) || (r = sdirk_advance(&s, t, p->h, x)) ||
+            (r = fmu_event(plant, (step + 1) * p->h, x))) {
+            break;
+        }
+    }
+    o->rhs_evaluations = plant->rhs_evaluations - rhs_before;
+    o->jacobian_evaluations = s.jacobian_evaluations;
+    o->state_events = s.state_events;
+    if (r == BBW_OK || o->status != BBW_OK) {     /* success, or a divergence stop() recorded */
+        return r;
+    }
+    if (r == BBW_INTEGRATION_FAILED) {
+        o->status = r;
+        snprintf(o->message, sizeof o->message, "implicit stages do not converge (step below %g s)", SMALLEST_STEP);
+        return r;
+    }
+    return fmu_failure(o, plant, r);
+}

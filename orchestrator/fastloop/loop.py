@@ -1,0 +1,163 @@
+"""``run``: the closed loop of ``closed_loop.run`` computed by the compiled kernel.
+
+Same inputs, same output (a ``ClosedLoopRun`` whose frame has the same columns, one row per
+control sample at the control rate), same failures (``ClosedLoopFailure`` with the same kind of
+message). The controllers are designed and discretized in Python exactly as for
+``closed_loop.run``; their matrices, limits and anti-windup gains go to the kernel in one array.
+"""
+
+from __future__ import annotations
+
+import atexit
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+
+from .. import ACTUATORS
+from ..closed_loop import (FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, frame_columns, motor_aids,
+                           plant_units)
+from ..control.cascade import CascadeDesign, design
+from ..control.discrete import CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController, sampled_controllers
+from ..parameters import check_values
+from ..scenarios import Scenario
+from ..stiff import MAX_ITERATIONS, TOLERANCE
+from . import kernel
+from ..fmu_plant import FMU_DIRECTORY
+from .plant import plant_fmu
+
+_PLANTS: dict[tuple[str, Path], tuple[tuple[int, int], kernel.KernelPlant]] = {}
+"""One kernel instance per (actuator, FMU file) and process, reused by every run, with the file's
+(mtime, size) it was opened for: an FMU rebuilt by `make fmus` is opened afresh."""
+
+
+@dataclass(frozen=True)
+class KernelWork:
+    """What one kernel run did: its wall time [s], right-hand-side and Jacobian evaluations, and
+    the steps split at an event indicator crossing."""
+
+    kernel_s: float
+    rhs_evaluations: int
+    jacobian_evaluations: int
+    state_events: int
+
+
+def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
+        controller_design: CascadeDesign | None = None, compensate_friction: bool = True,
+        fmu: Path | None = None) -> ClosedLoopRun:
+    """Run ``actuator`` with parameters ``params`` through ``scenario`` at ``rate`` [Hz] in the kernel.
+
+    The plant is ``fmu`` (default ``fmus/<actuator>.fmu``, built by ``make fmus``). Raises
+    ValueError for bad input and ClosedLoopFailure when the loop diverges or the plant fails.
+    """
+    return simulate(actuator, params, scenario, rate=rate, controller_design=controller_design,
+                    compensate_friction=compensate_friction, fmu=fmu)[0]
+
+
+def simulate(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
+             controller_design: CascadeDesign | None = None, compensate_friction: bool = True,
+             fmu: Path | None = None) -> tuple[ClosedLoopRun, KernelWork]:
+    """``run``, and the kernel's work counts (for the benchmark's profile)."""
+    if actuator not in ACTUATORS:
+        raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
+    p = check_values(actuator, dict(params))
+    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
+    plant = _plant(actuator, fmu)
+    problem = _problem(actuator, p, scenario, rate, controllers, compensate_friction, plant.fmu)
+    columns = frame_columns(actuator)
+    rows = np.empty((problem.n_steps + 1, len(columns)))
+    start = time.perf_counter()
+    outcome = plant.run(problem, rows)
+    kernel_s = time.perf_counter() - start
+    if outcome.status != kernel.OK:
+        raise _failure(actuator, outcome, problem.h)
+    work = KernelWork(kernel_s, outcome.rhs_evaluations, outcome.jacobian_evaluations, outcome.state_events)
+    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns, copy=False)), work
+
+
+def _plant(actuator: str, fmu: Path | None) -> kernel.KernelPlant:
+    """The process's kernel instance of ``fmu`` (default ``fmus/<actuator>.fmu``), opened on first use."""
+    path = (Path(fmu) if fmu else FMU_DIRECTORY / f"{actuator}.fmu").resolve()
+    try:
+        stat = path.stat()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs") from None
+    version = (stat.st_mtime_ns, stat.st_size)
+    key = (actuator, path)
+    if key in _PLANTS and _PLANTS[key][0] != version:
+        _PLANTS.pop(key)[1].close()
+    if key not in _PLANTS:
+        _PLANTS[key] = (version, kernel.KernelPlant(plant_fmu(actuator, path)))
+    return _PLANTS[key][1]
+
+
+@atexit.register
+def close_plants() -> None:
+    """Free every kernel FMU instance of this process."""
+    while _PLANTS:
+        _PLANTS.popitem()[1][1].close()
+
+
+def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu) -> kernel.Problem:
+    """The kernel's description of the run (ctypes keeps the arrays it points to alive with it)."""
+    names = lambda which: [n for n, _ in plant_units(actuator, which)]  # noqa: E731
+    param_names = list(p)
+    arrays = {
+        "param_refs": kernel.uints(fmu.refs(param_names)),
+        "param_values": kernel.doubles([p[n] for n in param_names]),
+        "input_refs": kernel.uints(fmu.refs(names("inputs"))),
+        "output_refs": kernel.uints(fmu.refs(names("outputs"))),
+        "state_scale": kernel.doubles(fmu.state_scales(p)),
+        "controllers": kernel.doubles(_pack(controllers)),
+    }
+    problem = kernel.Problem(
+        kind=kernel.VALVES if actuator == "EHB" else kernel.MOTOR,
+        n_steps=int(round(scenario.duration * rate)), h=1.0 / rate, target=scenario.target,
+        ramp_rate=scenario.rate,
+        n_params=len(param_names), n_inputs=len(arrays["input_refs"]), n_outputs=len(arrays["output_refs"]),
+        n_states=len(fmu.states), n_controllers=len(controllers),
+        deadband=EHB_DEADBAND, force_limit=FORCE_LIMIT, friction_band=FRICTION_BAND,
+        newton_tol=TOLERANCE, newton_max_iter=MAX_ITERATIONS, **arrays)
+    if actuator != "EHB":
+        friction, approach = motor_aids(actuator, p, compensate_friction)
+        problem.omega_approach = approach.omega_approach
+        if friction is not None:
+            problem.friction_on = 1
+            problem.friction[:] = [friction.C, friction.G, friction.tau_s, friction.omega_s, friction.j, friction.K_t]
+    return problem
+
+
+def _pack(controllers: list[SampledController]) -> list[float]:
+    """Per controller: n, D, lower, upper, k_aw, A (row-major), B, C (kernel.h's layout)."""
+    out: list[float] = []
+    for c in controllers:
+        A = np.asarray(c.A, dtype=float)
+        out += [A.shape[0], c.D, c.lower, c.upper, c.k_aw, *A.ravel(), *c.B, *c.C]
+    return out
+
+
+def _failure(actuator: str, outcome: kernel.Outcome, h: float) -> Exception:
+    t = outcome.step * h
+    values = list(outcome.values)
+    message = outcome.message.decode(errors="replace")
+    if outcome.status == kernel.NONFINITE_MEASUREMENT:
+        bad = [n for (n, _), v in zip(plant_units(actuator, "outputs"), values) if not math.isfinite(v)]
+        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: non-finite signal(s) {bad}")
+    if outcome.status == kernel.FORCE_LIMIT:
+        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: F_cl = {values[0]:.4g} N "
+                                 f"beyond {FORCE_LIMIT:g} N")
+    if outcome.status == kernel.NONFINITE_CONTROL:
+        signal_names = [c.split(" [")[0] for c in frame_columns(actuator)[2:-len(plant_units(actuator, "outputs"))]]
+        named = dict(zip(signal_names, values))     # the kernel's order: internal signals, then inputs
+        named = {n: named[n] for n, _ in plant_units(actuator, "inputs")} | named   # closed_loop's order
+        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: controller signals "
+                                 f"not finite ({named})")
+    if outcome.status == kernel.INTEGRATION_FAILED:
+        return ClosedLoopFailure(f"{actuator} plant integration failed at t = {t:.4f} s: {message}")
+    if outcome.status == kernel.FMU_ERROR:
+        return ClosedLoopFailure(f"{actuator} plant FMU failed at t = {t:.4f} s: {message}")
+    return ValueError(f"the fast closed loop refused the problem: {message}")
