@@ -1,16 +1,19 @@
 """Benchmark of one nonlinear evaluation per actuator: the fast closed loop vs the reference loop.
 
 An evaluation is what the nonlinear optimization (issue 5) does per candidate: the controller
-redesign, the 2 s closed loop on the 10 kN step and the metrics. Two paths:
+redesign, the 2 s closed loop on the 10 kN step and the metrics. Three paths:
 
-* ``fast``: ``orchestrator.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
+* ``fast`` (the default): ``orchestrator.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
+* ``fmu_python``: ``closed_loop.run`` with ``FMUPlant`` (plant FMU through Co-Simulation, Python master);
 * ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
 
 ``evaluations()`` times each (median, min, max of several runs, after one warm-up run that
 builds the kernel and opens the FMU), splits the fast path's time into design, kernel and the
 rest, and measures the accuracy of the fast path against the reference (largest deviation of
-F_cl, P_usage and E_usage as % of peak, and the metrics side by side). Run it with
-``python -m orchestrator.bench`` (``--json results/bench.json`` to write the records).
+F_cl, P_usage and E_usage as % of peak, and the metrics side by side). It also measures the
+optimizer's throughput (evaluations per second with 1 and 2 worker processes and a two-worker Dask
+cluster on loopback) and `make fmus` from clean. Run it with ``python -m orchestrator.bench``
+(``--json results/bench.json`` to write the records); `make bench` does that.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ import numpy as np
 
 from . import ACTUATORS, closed_loop, fastloop
 from .control.cascade import design
+from .fmu_plant import FMUPlant
 from .control.discrete import sampled_controllers
 from .metrics import metrics
 from .parameters import parameter_set
@@ -53,19 +57,26 @@ def _record(actuator: str, path: str, times: list[float]) -> dict:
 
 def evaluations(actuators=ACTUATORS, fast_runs: int = 20, reference_runs: int = 3,
                 parameter_set_name: str = "initial") -> dict:
-    """Time and compare both paths per actuator; returns {'evaluation', 'accuracy', 'profile'} records."""
+    """Time and compare the paths per actuator; returns {'evaluation', 'accuracy', 'profile'} records.
+
+    Paths: ``fast`` (the default), ``fmu_python`` (plant FMU through Co-Simulation, Python master
+    and controllers) and ``reference`` (Python master, reference plant)."""
     scenario = SCENARIOS["step"]
     evaluation, accuracy, profile = [], [], []
     for actuator in actuators:
         p = parameter_set(actuator, parameter_set_name)
+        fmu_plant = FMUPlant(actuator)
         fast = lambda: metrics(fastloop.run(actuator, p, scenario))                       # noqa: E731
         reference = lambda: metrics(closed_loop.run(actuator, p, scenario))               # noqa: E731
+        fmu_python = lambda: metrics(closed_loop.run(actuator, p, scenario, plant=fmu_plant))  # noqa: E731
         fast()                                                     # warm-up: kernel build, FMU open
         fast_times, fast_metrics = _timed(fast, fast_runs)
         reference_times, reference_metrics = _timed(reference, reference_runs)
-        records = [_record(actuator, "fast", fast_times), _record(actuator, "reference", reference_times)]
+        fmu_python_times, _ = _timed(fmu_python, reference_runs)
+        records = [_record(actuator, "fast", fast_times), _record(actuator, "fmu_python", fmu_python_times),
+                   _record(actuator, "reference", reference_times)]
         for r in records:
-            r["speedup_vs_reference"] = records[1]["median_s"] / r["median_s"]
+            r["speedup_vs_reference"] = records[-1]["median_s"] / r["median_s"]
         evaluation += records
         accuracy.append(_accuracy(actuator, p, fast_metrics, reference_metrics))
         profile.append(_profile(actuator, p, fast_runs))
@@ -105,6 +116,53 @@ def _profile(actuator, p, runs: int) -> dict:
             "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6}
 
 
+def throughput(actuator: str = "EMB", evaluations_per_batch: int = 24, seed: int = 0) -> list[dict]:
+    """Nonlinear-objective evaluations per second with 1 and 2 worker processes and a two-worker
+    Dask cluster on loopback (each back end warmed up with one batch first, then timed on another)."""
+    from distributed import LocalCluster
+
+    from .objectives import objective
+    from .optimization.parallel import DaskBackend, ProcessBackend, SerialBackend
+    from .optimize import search_space
+
+    space = search_space(actuator)
+    cost = objective("nonlinear", actuator)
+    rng = np.random.default_rng(seed)
+    batches = [[(i, space.to_physical(u)) for i, u in enumerate(rng.random((evaluations_per_batch, space.dimension)))]
+               for _ in range(2)]
+
+    def rate(backend) -> float:
+        list(backend.run(cost, batches[0]))
+        start = time.perf_counter()
+        results = list(backend.run(cost, batches[1]))
+        return len(results) / (time.perf_counter() - start)
+
+    records = []
+    for backend, workers, name in ((SerialBackend(), 1, "processes"), (ProcessBackend(1), 1, "processes"),
+                                   (ProcessBackend(2), 2, "processes")):
+        label = "in-process" if isinstance(backend, SerialBackend) else name
+        records.append({"workers": workers, "backend": label, "evals_per_s": rate(backend)})
+        backend.close()
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        backend = DaskBackend(cluster.scheduler_address)
+        records.append({"workers": 2, "backend": "dask", "evals_per_s": rate(backend)})
+        backend.close()
+    return records
+
+
+def fmus_from_clean() -> dict:
+    """Wall time [s] of building the three actuator FMUs from nothing (what `make fmus` does from clean)."""
+    import tempfile
+
+    from .fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+
+    with tempfile.TemporaryDirectory() as directory:
+        start = time.perf_counter()
+        build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, Path(directory))
+        return {"targets": len(ACTUATOR_TARGETS), "wall_s": time.perf_counter() - start}
+
+
 def machine() -> dict:
     """Cores, Python and the versions the numbers depend on."""
     import os
@@ -120,6 +178,15 @@ def table(results: dict) -> str:
     for r in results["evaluation"]:
         lines.append(f"{r['actuator']:8} {r['path']:10} {r['median_s']:9.4f} {r['min_s']:8.4f} {r['max_s']:8.4f} "
                      f"{r['runs']:5d} {r['speedup_vs_reference']:7.1f}")
+    if "throughput" in results:
+        lines.append("")
+        lines.append(f"{'workers':>7} {'backend':12} {'evals/s':>8} {'x 1 process':>11}")
+        one = next(r["evals_per_s"] for r in results["throughput"] if r["backend"] == "processes" and r["workers"] == 1)
+        for r in results["throughput"]:
+            lines.append(f"{r['workers']:7d} {r['backend']:12} {r['evals_per_s']:8.2f} {r['evals_per_s'] / one:11.2f}")
+    if "fmus_from_clean" in results:
+        lines.append(f"\nmake fmus from clean: {results['fmus_from_clean']['wall_s']:.2f} s "
+                     f"for {results['fmus_from_clean']['targets']} FMUs")
     lines.append("")
     lines.append(f"{'actuator':8} {'F_cl dev %':>10} {'P dev %':>9} {'E dev %':>9}   "
                  f"{'E_usage J fast/ref':>22} {'max P W fast/ref':>20} {'T_s s fast/ref':>17} {'OS % fast/ref':>15}")
@@ -149,6 +216,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--json", type=Path, help="write the records (and the machine) to this file")
     args = parser.parse_args(argv)
     results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
+    results["throughput"] = throughput()
+    results["fmus_from_clean"] = fmus_from_clean()
     results["machine"] = machine()
     print(table(results))
     if args.json:
