@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import statistics
 import time
@@ -151,6 +152,37 @@ def throughput(actuator: str = "EMB", evaluations_per_batch: int = 24, seed: int
     return records
 
 
+def _rss_bytes() -> int:
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0) -> dict:
+    """``evaluations`` consecutive nonlinear-objective evaluations in this one process, at random
+    points of the search space: resident memory after the first 100 and at the end, FMU instances
+    held by the fast path, and temporary directories of FMU binaries left behind."""
+    import tempfile
+
+    from .fastloop import loop as fastloop_loop
+    from .objectives import objective
+    from .optimization.parallel import evaluate_point
+    from .optimize import search_space
+
+    space = search_space(actuator)
+    cost = objective("nonlinear", actuator)
+    rng = np.random.default_rng(seed)
+    temporary = lambda: len(list(Path(tempfile.gettempdir()).glob("bbw-fastloop-*")))  # noqa: E731
+    failed, rss_after_warmup, start = 0, 0, time.perf_counter()
+    for k in range(evaluations):
+        failed += evaluate_point(cost, space.to_physical(rng.random(space.dimension))).status != "ok"
+        if k == 99:
+            rss_after_warmup = _rss_bytes()
+    return {"actuator": actuator, "evaluations": evaluations, "failed": failed,
+            "rss_after_100_MB": rss_after_warmup / 2**20, "rss_end_MB": _rss_bytes() / 2**20,
+            "fmu_instances": len(fastloop_loop._PLANTS), "leftover_temporary_dirs": temporary(),
+            "wall_s": time.perf_counter() - start}
+
+
 def fmus_from_clean() -> dict:
     """Wall time [s] of building the three actuator FMUs from nothing (what `make fmus` does from clean)."""
     import tempfile
@@ -214,12 +246,19 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--reference-runs", type=int, default=3)
     parser.add_argument("--actuators", nargs="+", default=list(ACTUATORS), choices=ACTUATORS)
     parser.add_argument("--json", type=Path, help="write the records (and the machine) to this file")
+    parser.add_argument("--soak", type=int, default=0, metavar="N",
+                        help="also run N consecutive evaluations in one process and report memory")
     args = parser.parse_args(argv)
     results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
     results["throughput"] = throughput()
     results["fmus_from_clean"] = fmus_from_clean()
+    if args.soak:
+        results["soak"] = soak(evaluations=args.soak)
     results["machine"] = machine()
     print(table(results))
+    if args.soak:
+        print("\nsoak: " + ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
+                                      for k, v in results["soak"].items()))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(results, indent=2) + "\n")
