@@ -22,16 +22,24 @@ from .parameters import check_values, parameter_set, parameters
 
 @dataclass(frozen=True)
 class Budget:
-    """Search settings of the two optimizations."""
+    """Search settings of the two optimizations and of each search of the Pareto sweep."""
 
     tf: SearchSettings
     nonlinear: SearchSettings
+    pareto: SearchSettings
 
 
-FULL = Budget(tf=SearchSettings(seed=1, maxiter=40, popsize=8, polish_evaluations=60),
-              nonlinear=SearchSettings(seed=1, maxiter=6, popsize=4, polish_evaluations=30))
+FULL = Budget(tf=SearchSettings(seed=1, maxiter=20, popsize=6, polish_evaluations=40),
+              nonlinear=SearchSettings(seed=1, maxiter=14, popsize=5, polish_evaluations=40),
+              pareto=SearchSettings(seed=1, maxiter=3, popsize=3, polish_evaluations=0))
 QUICK = Budget(tf=SearchSettings(seed=1, maxiter=3, popsize=3, polish_evaluations=6),
-               nonlinear=SearchSettings(seed=1, maxiter=0, popsize=2, polish_evaluations=0))
+               nonlinear=SearchSettings(seed=1, maxiter=0, popsize=2, polish_evaluations=0),
+               pareto=SearchSettings(seed=1, maxiter=0, popsize=1, polish_evaluations=0))
+
+PARETO_ENERGY_SHARES = (0.1, 0.5, 0.9)
+"""The multi-objective sweep: energy weight w and settling-time weight 1 - w of Eq 26 (power and
+overshoot weights 0), one seeded search each from the nonlinear optimum; the energy-versus-settling
+front is the non-dominated set of every nonlinear and sweep evaluation."""
 
 
 def search_space(actuator: str) -> ParameterSpace:
@@ -48,6 +56,7 @@ class ActuatorOptimum:
     actuator: str
     tf: SearchResult
     nonlinear: SearchResult
+    pareto_sweep: list[SearchResult]
 
     def parameter_sets(self) -> dict[str, dict[str, float]]:
         """Complete parameter sets 'ours_tf' and 'ours_nl'."""
@@ -68,7 +77,22 @@ def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, wo
     nl_problem = Problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
     nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
                          start=tf.params, workers=workers, scheduler=scheduler, progress=progress)
-    return ActuatorOptimum(actuator, tf, nonlinear)
+    sweep = []
+    for share in PARETO_ENERGY_SHARES:
+        weights = NonlinearWeights(energy=share, max_power=0.0, settling_time=1.0 - share, overshoot=0.0)
+        problem = Problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
+        sweep.append(optimize(problem, pareto_log(log_dir, actuator, share), budget.pareto, start=nonlinear.params,
+                              workers=workers, scheduler=scheduler, progress=progress))
+    return ActuatorOptimum(actuator, tf, nonlinear, sweep)
+
+
+def pareto_log(log_dir: Path, actuator: str, share: float) -> Path:
+    return log_dir / f"{actuator}_pareto_{share:g}.jsonl"
+
+
+def nonlinear_logs(log_dir: Path, actuator: str) -> list[Path]:
+    """Every log whose evaluations are 10 kN step closed loops of ``actuator``."""
+    return [log_dir / f"{actuator}_nonlinear.jsonl"] + [pareto_log(log_dir, actuator, w) for w in PARETO_ENERGY_SHARES]
 
 
 def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, workers: int = 2,
@@ -80,7 +104,8 @@ def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, w
     out_dir = Path(out_dir)
     budget = QUICK if quick else FULL
     if seed is not None:
-        budget = Budget(*(SearchSettings(**{**asdict(s), "seed": seed}) for s in (budget.tf, budget.nonlinear)))
+        budget = Budget(*(SearchSettings(**{**asdict(s), "seed": seed})
+                          for s in (budget.tf, budget.nonlinear, budget.pareto)))
     log_dir = out_dir / ("optimization_quick" if quick else "optimization")
     log_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()

@@ -1,4 +1,4 @@
-"""Energy versus settling time: the non-dominated points among the nonlinear search's evaluations."""
+"""Energy versus settling time: the non-dominated points among all step closed loops the searches ran."""
 
 from __future__ import annotations
 
@@ -26,12 +26,18 @@ def non_dominated(energy: np.ndarray, settling: np.ndarray) -> np.ndarray:
     return keep
 
 
-def pareto_front(log_path: Path) -> pd.DataFrame:
-    """Every successful evaluation of a nonlinear-search log, with a column marking the front."""
-    rows = [{**r.params, "E_usage_J": r.metrics["E_usage_J"], "settling_time_s": r.metrics["settling_time_s"],
-             "max_power_W": r.metrics["max_power_W"], "overshoot_pct": r.metrics["overshoot_pct"]}
-            for r in EvaluationLog(log_path) if r.ok]
-    frame = pd.DataFrame(rows)
+def pareto_front(log_paths: list[Path]) -> pd.DataFrame:
+    """Every successful evaluation of the given step-closed-loop logs (each point once), with a
+    column marking the energy-versus-settling-time front."""
+    rows = {}
+    for path in log_paths:
+        for r in EvaluationLog(path):
+            if r.ok:
+                key = tuple(sorted(r.params.items()))
+                rows[key] = {**r.params, "E_usage_J": r.metrics["E_usage_J"],
+                             "settling_time_s": r.metrics["settling_time_s"], "max_power_W": r.metrics["max_power_W"],
+                             "overshoot_pct": r.metrics["overshoot_pct"], "search": r.problem}
+    frame = pd.DataFrame(list(rows.values()))
     if frame.empty:
         return frame
     frame["on_front"] = non_dominated(frame["E_usage_J"].to_numpy(), frame["settling_time_s"].to_numpy())

@@ -37,7 +37,7 @@ def test_quick_run_writes_every_table_figure_and_the_report(first_run):
     for search in summary["searches"]:
         assert search["cost"] <= (3.0 if search["problem"].endswith("/tf") else 4.0) + 1e-9
     logs = list((out / "optimization_quick").glob("*.jsonl"))
-    assert len(logs) == 2 * len(ACTUATORS)
+    assert len(logs) == 5 * len(ACTUATORS), "tf, nonlinear and three Pareto-sweep searches per actuator"
     record = json.loads(logs[0].read_text().splitlines()[0])
     assert {"params", "terms", "metrics", "status", "wall_s"} <= set(record)
 
@@ -59,7 +59,7 @@ def test_a_resumed_run_reruns_nothing_and_ends_the_same(first_run, tmp_path):
     for name in ("table1.csv", "table2.csv", "table3.csv"):
         pd.testing.assert_frame_equal(pd.read_csv(out / name), pd.read_csv(tmp_path / name))
     new = {s["problem"]: s["new"] for s in resumed["searches"]}
-    assert new["EHB/tf"] == new["EHB/nonlinear"] == new["EMB/tf"] == 0
-    assert new["EMB/nonlinear"] == len(lines) - len(lines) // 2
+    assert new.pop("EMB/nonlinear") == len(lines) - len(lines) // 2
+    assert set(new.values()) == {0}, new
     keys = [json.loads(line)["key"] for line in log.read_text().splitlines()]
     assert len(keys) == len(set(keys))

@@ -22,6 +22,6 @@ def test_front_from_a_log_skips_failed_evaluations(tmp_path):
         metrics = {"E_usage_J": energy, "settling_time_s": settling, "max_power_W": 1.0, "overshoot_pct": 0.0}
         log.append(Evaluation("p", f"k{i}", [0.5], {"x": float(i)}, energy, status,
                               metrics=metrics if status == "ok" else {}))
-    front = pareto_front(tmp_path / "log.jsonl")
-    assert len(front) == 3
+    front = pareto_front([tmp_path / "log.jsonl", tmp_path / "log.jsonl"])
+    assert len(front) == 3, "a point in two logs counts once"
     assert sorted(front[front["on_front"]]["x"]) == [0.0, 1.0]
