@@ -195,6 +195,44 @@ def fmus_from_clean() -> dict:
         return {"targets": len(ACTUATOR_TARGETS), "wall_s": time.perf_counter() - start}
 
 
+class _TimedPlant:
+    """A plant wrapper that adds up the wall time spent inside the FMU calls of the master loop."""
+
+    def __init__(self, plant):
+        self.plant, self.actuator, self.fmu_s = plant, plant.actuator, 0.0
+
+    def _timed(self, method, *args):
+        start = time.perf_counter()
+        result = method(*args)
+        self.fmu_s += time.perf_counter() - start
+        return result
+
+    def reset(self, params):
+        return self._timed(self.plant.reset, params)
+
+    def set_inputs(self, values):
+        return self._timed(self.plant.set_inputs, values)
+
+    def do_step(self, h):
+        return self._timed(self.plant.do_step, h)
+
+    def measurements(self):
+        return self._timed(self.plant.measurements)
+
+
+def master_loop_profile(actuators=ACTUATORS) -> list[dict]:
+    """FMU-plant path (Python master and controllers): time inside the FMU calls versus the rest."""
+    records = []
+    for actuator in actuators:
+        plant = _TimedPlant(FMUPlant(actuator))
+        start = time.perf_counter()
+        closed_loop.run(actuator, parameter_set(actuator, "initial"), SCENARIOS["step"], plant=plant)
+        total = time.perf_counter() - start
+        records.append({"actuator": actuator, "total_s": total, "in_fmu_s": plant.fmu_s,
+                        "in_python_s": total - plant.fmu_s, "fmu_share": plant.fmu_s / total})
+    return records
+
+
 def machine() -> dict:
     """Cores, Python and the versions the numbers depend on."""
     import os
@@ -210,6 +248,12 @@ def table(results: dict) -> str:
     for r in results["evaluation"]:
         lines.append(f"{r['actuator']:8} {r['path']:10} {r['median_s']:9.4f} {r['min_s']:8.4f} {r['max_s']:8.4f} "
                      f"{r['runs']:5d} {r['speedup_vs_reference']:7.1f}")
+    if "master_loop_profile" in results:
+        lines.append("")
+        lines.append(f"{'actuator':8} {'FMU-plant loop s':>16} {'in FMU s':>9} {'in Python s':>11} {'FMU share':>9}")
+        for q in results["master_loop_profile"]:
+            lines.append(f"{q['actuator']:8} {q['total_s']:16.3f} {q['in_fmu_s']:9.3f} {q['in_python_s']:11.3f} "
+                         f"{q['fmu_share']:9.2f}")
     if "throughput" in results:
         lines.append("")
         lines.append(f"{'workers':>7} {'backend':12} {'evals/s':>8} {'x 1 process':>11}")
@@ -250,6 +294,7 @@ def main(argv: list[str] | None = None) -> dict:
                         help="also run N consecutive evaluations in one process and report memory")
     args = parser.parse_args(argv)
     results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
+    results["master_loop_profile"] = master_loop_profile(args.actuators)
     results["throughput"] = throughput()
     results["fmus_from_clean"] = fmus_from_clean()
     if args.soak:
