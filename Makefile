@@ -57,9 +57,5 @@ bench: fmus
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
 
-dist# Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
-bench: fmus
-	$(PY) -m orchestrator.bench --json results/bench.json
-
-clean: clean
+distclean: clean
 	rm -rf $(VENV) *.egg-info
