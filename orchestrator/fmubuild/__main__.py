@@ -1,7 +1,8 @@
 """Command line: python -m orchestrator.fmubuild [--compiler auto|embedded|omc] [NAME=Class ...]
 
-Without targets it builds the actuator FMUs of ``make fmus``. Exit status 1 when any FMU
-failed to build (the message names the class and, where known, the equation), 2 for bad usage.
+Without targets it builds the FMUs of ``make fmus``: the actuators, their controllers and the
+reference source. Exit status 1 when any FMU failed to build (the message names the class and, where
+known, the equation), 2 for bad usage.
 """
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, COMPILERS, REPOSITORY, Target, build_all
+from .build import ACTUATOR_LIBRARY, COMPILERS, DEFAULT_TARGETS, REPOSITORY, Target, build_all
 from .errors import BuildError
 
 
@@ -24,7 +25,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orchestrator.fmubuild",
                                      description="Build FMI 2.0 FMUs (Model Exchange and Co-Simulation) "
                                                  "from Modelica classes.")
-    parser.add_argument("targets", nargs="*", type=_target, help="NAME=Modelica.Class pairs (default: the actuators)")
+    parser.add_argument("targets", nargs="*", type=_target,
+                        help="NAME=Modelica.Class pairs (default: the actuators, controllers and reference)")
     parser.add_argument("--compiler", default="auto", choices=COMPILERS,
                         help="auto: OpenModelica when installed, else the embedded back end")
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
@@ -36,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 2
     try:
-        outcomes = build_all(list(args.targets) or list(ACTUATOR_TARGETS), args.library, args.output, args.compiler)
+        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler)
     except BuildError as error:
         print(f"error: {error}", file=sys.stderr)
         return 1

@@ -50,6 +50,15 @@ ACTUATOR_TARGETS = (
     Target("EMB", "BrakeByWire.Actuators.EMB"),
     Target("EWB", "BrakeByWire.Actuators.EWB"),
 )
+CONTROLLER_TARGETS = (
+    Target("MotorController", "BrakeByWire.Control.MotorController"),   # the EMB's and the EWB's cascade
+    Target("EHBController", "BrakeByWire.Control.EHBController"),
+    Target("ForceReference", "BrakeByWire.Control.ForceReference"),     # F_ref of the scenarios, for SSP
+)
+"""The controllers as FMUs (one per class, their matrices parameters: orchestrator.controller_parameters)
+and the reference signal source."""
+DEFAULT_TARGETS = ACTUATOR_TARGETS + CONTROLLER_TARGETS
+"""What ``make fmus`` builds."""
 
 
 def choose_compiler(requested: str) -> str:

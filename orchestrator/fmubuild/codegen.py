@@ -12,6 +12,7 @@ from .cprinter import ModelCodePrinter
 from .frontend import FlatModel
 from .layout import Layout
 from .solve import Assignment, Loop, SolvedBlock
+from .translate import pre_symbol
 
 
 def _c_string(text: str) -> str:
@@ -32,7 +33,8 @@ def _array(c_type: str, name: str, values: list[str]) -> str:
 def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock], guid: str) -> str:
     """The complete C source of the model."""
     index_of = {slot.symbol: slot.index for slot in layout.slots}
-    printer = ModelCodePrinter(index_of, model.class_name)
+    pre_index = {pre_symbol(symbol): k for k, symbol in enumerate(model.pre)}
+    printer = ModelCodePrinter(index_of, model.class_name, pre_index)
     slots = layout.slots
     integers = [s for s in slots if s.value_type == "Integer"]
     booleans = [s for s in slots if s.value_type == "Boolean"]
@@ -52,6 +54,8 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
         f"const size_t model_largest_loop = {largest_loop};",
         f"const size_t model_n_integers = {len(integers)};",
         f"const size_t model_n_booleans = {len(booleans)};",
+        f"const size_t model_n_samples = {len(model.samples)};",
+        f"const size_t model_n_pre = {len(model.pre)};",
         _array("size_t", "model_state_index", [str(s.index) for s in layout.states]),
         _array("size_t", "model_derivative_index", [str(s.index) for s in layout.derivatives]),
         _array("double", "model_state_nominal", [repr(float(s.nominal or 1.0)) for s in layout.states]),
@@ -113,7 +117,34 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
     else:
         lines += ["    (void)m;", "    (void)z;"]
     lines += ["}", ""]
+    lines += _discrete_functions(model, index_of, printer)
     return "\n".join(lines)
+
+
+def _discrete_functions(model: FlatModel, index_of: dict[sympy.Symbol, int], printer: ModelCodePrinter) -> list[str]:
+    """model_samples, model_store_pre and model_sample_update (see runtime/model.h)."""
+    lines = ["void model_samples(ModelData *m, double *start, double *interval)", "{", "    double *r = m->r;"]
+    for k, sample in enumerate(model.samples):
+        lines.append(f"    start[{k}] = {printer.code(sample.start)};")
+        lines.append(f"    interval[{k}] = {printer.code(sample.interval)};")
+    if not model.samples:
+        lines += ["    (void)start;", "    (void)interval;"]
+    lines += ["    (void)r;", "}", "", "void model_store_pre(ModelData *m)", "{", "    double *r = m->r;"]
+    for k, symbol in enumerate(model.pre):
+        lines.append(f"    m->pre[{k}] = r[{index_of[symbol]}]; /* pre({_comment(str(symbol))}) */")
+    lines += ["    (void)r;", "}", "", "void model_sample_update(ModelData *m, const int *active)", "{",
+              "    double *r = m->r;"]
+    for k in range(len(model.samples)):
+        updates = [u for u in model.updates if u.sample == k]
+        lines.append(f"    if (active[{k}]) {{")
+        for update in updates:
+            lines.append(f"        /* {_comment(update.origin)} */")
+            lines.append(f"        r[{index_of[update.target]}] = {printer.code(update.expression)};")
+        lines.append("    }")
+    if not model.samples:
+        lines.append("    (void)active;")
+    lines += ["    (void)r;", "}", ""]
+    return lines
 
 
 def _loop_functions(number: int, loop: Loop, index_of: dict[sympy.Symbol, int], printer: ModelCodePrinter,

@@ -10,16 +10,21 @@ from .translate import TIME
 
 
 class ModelCodePrinter(C99CodePrinter):
-    """C99 printer: variables as r[index], time as m->time, IfExpr as ?:, EventRelation frozen."""
+    """C99 printer: variables as r[index], pre(v) as m->pre[k], time as m->time, IfExpr as ?:,
+    EventRelation frozen."""
 
-    def __init__(self, index_of: dict[sympy.Symbol, int], where: str) -> None:
+    def __init__(self, index_of: dict[sympy.Symbol, int], where: str,
+                 pre_index: dict[sympy.Symbol, int] | None = None) -> None:
         super().__init__({"strict": False, "math_macros": {}})
         self.index_of = index_of
+        self.pre_index = pre_index or {}
         self.where = where
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         if expr == TIME:
             return "m->time"
+        if expr in self.pre_index:
+            return f"m->pre[{self.pre_index[expr]}]"
         if expr not in self.index_of:
             raise BuildError(self.where, f"generated code refers to '{expr}', which has no place in the FMU",
                              "this is a back-end bug; please report it with the model")

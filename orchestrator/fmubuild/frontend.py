@@ -1,8 +1,9 @@
 """Front end: rumoca parses, checks and flattens; this module turns its flat IR into a FlatModel.
 
-The FlatModel holds scalar variables with their FMI-relevant attributes and the continuous
-equations as sympy residuals (residual = lhs - rhs = 0), each with the source position and text
-that error messages quote.
+The FlatModel holds scalar variables with their FMI-relevant attributes (array variables are
+scalarized into elements named ``A[i,j]``), the continuous equations as sympy residuals
+(residual = lhs - rhs = 0), each with the source position and text that error messages quote,
+and the when sample(...) equations as discrete updates (discrete.py).
 """
 from __future__ import annotations
 
@@ -14,8 +15,9 @@ from typing import Any
 import rumoca
 import sympy
 
+from .discrete import DiscreteUpdate, Sample, when_equations
 from .errors import BuildError
-from .translate import RelationTable, Translator
+from .translate import Matrix, RelationTable, Translator, as_number, element_name
 
 VALUE_TYPES = ("Real", "Integer", "Boolean")
 
@@ -70,6 +72,10 @@ class FlatModel:
     relations: RelationTable
     states: list[str]
     experiment: Experiment
+    samples: list[Sample]
+    updates: list[DiscreteUpdate]
+    discrete: list[str]              # variables assigned only in when-equations (discrete states)
+    pre: list[sympy.Symbol]          # variables whose left limit pre() the updates read
 
 
 def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> FlatModel:
@@ -168,12 +174,18 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
     raw_variables: dict[str, dict[str, Any]] = flat["variables"]
     constants = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Constant"}
     parameters = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Parameter"}
-    symbols = {name: sympy.Symbol(name, real=True) for name in raw_variables}
+    symbols = {name: _symbols(name, raw.get("dims") or []) for name, raw in raw_variables.items()}
+    time_varying = {str(e) for name in set(raw_variables) - constants - parameters
+                    for e in (symbols[name] if isinstance(symbols[name], Matrix) else [symbols[name]])}
     relations = RelationTable()
-    translator = Translator(symbols, set(raw_variables) - constants - parameters, relations, class_name)
+    translator = Translator(symbols, time_varying, relations, class_name)
     translator.symbols = {**symbols, **_constant_values(class_name, raw_variables, constants, translator)}
+    translator.sizes = _sizes(raw_variables, parameters, flat.get("variable_type_names", {}), translator)
     variables = _variables(raw_variables, flat.get("variable_type_names", {}), constants, parameters, translator)
     equations = _equations(class_name, flat["equations"], raw_variables, variables, sources, translator)
+    samples, updates = when_equations(class_name, flat.get("when_chains", []), variables, translator,
+                                      lambda span, fallback: _origin(span, sources, fallback))
+    discrete = list(dict.fromkeys(str(u.target) for u in updates))
     derivative_names = {str(s) for eq in equations for s in eq.residual.free_symbols if str(s).startswith("der(")}
     states = [name for name in variables if f"der({name})" in derivative_names]
     for name in states:
@@ -183,13 +195,13 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
     _apply_initial_equations(class_name, flat.get("initial_equations", []), variables, states, sources, translator)
     return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
                      variables=variables, equations=equations, relations=relations, states=states,
-                     experiment=_experiment(class_name, sources))
+                     experiment=_experiment(class_name, sources), samples=samples, updates=updates,
+                     discrete=discrete, pre=sorted(translator.pre_used, key=str))
 
 
 def _check_supported(class_name: str, flat: dict[str, Any]) -> None:
     """BuildError for the constructs the embedded back end does not translate."""
-    for key, construct in (("when_chains", "when-equations"), ("algorithms", "algorithm sections"),
-                           ("initial_algorithms", "initial algorithms")):
+    for key, construct in (("algorithms", "algorithm sections"), ("initial_algorithms", "initial algorithms")):
         if flat.get(key):
             raise BuildError(class_name, f"{construct} are not supported by the embedded back end",
                              "express them as continuous equations with if-expressions, or build with COMPILER=omc")
@@ -200,14 +212,34 @@ def _check_supported(class_name: str, flat: dict[str, Any]) -> None:
                          "use for-loops with parameter bounds, or build with COMPILER=omc")
     type_names: dict[str, str] = flat.get("variable_type_names", {})
     for name, raw in flat["variables"].items():
-        if raw.get("dims"):
-            raise BuildError(class_name, f"array variable '{name}' is not supported", "use scalar variables")
+        if len(raw.get("dims") or []) > 2:
+            raise BuildError(class_name, f"array variable '{name}' has {len(raw['dims'])} dimensions",
+                             "use scalars, vectors or matrices")
         if type_names.get(name, "Real") not in VALUE_TYPES:
             raise BuildError(class_name, f"variable '{name}' has type {type_names.get(name)}",
                              "use Real, Integer or Boolean")
-        if _keyword(raw["variability"]) == "Discrete":
-            raise BuildError(class_name, f"discrete variable '{name}' is not supported by the embedded back end",
-                             "make it a continuous variable or a parameter")
+
+
+def _symbols(name: str, dims: list[int]) -> sympy.Basic:
+    """The symbol of a scalar, or the Matrix of element symbols of an array (a vector is a column)."""
+    if not dims:
+        return sympy.Symbol(name, real=True)
+    rows, columns = int(dims[0]), int(dims[1]) if len(dims) == 2 else 1
+    return Matrix(rows, columns, [sympy.Symbol(element_name(name, (i + 1,) if len(dims) == 1 else (i + 1, j + 1)),
+                                               real=True) for i in range(rows) for j in range(columns)])
+
+
+def _sizes(raw_variables: dict[str, dict[str, Any]], parameters: set[str], type_names: dict[str, str],
+           translator: Translator) -> dict[sympy.Symbol, sympy.Integer]:
+    """Integer parameters with literal values, which array sizes (zeros(n, n)) may use."""
+    sizes = {}
+    for name in parameters:
+        node = raw_variables[name].get("binding") or raw_variables[name].get("start")
+        if type_names.get(name) == "Integer" and not raw_variables[name].get("dims") and node is not None:
+            value = translator.expression(node, events=False)
+            if isinstance(value, sympy.Integer):
+                sizes[translator.symbols[name]] = value
+    return sizes
 
 
 def _constant_values(class_name: str, raw_variables: dict[str, dict[str, Any]], constants: set[str],
@@ -227,12 +259,10 @@ def _constant_values(class_name: str, raw_variables: dict[str, dict[str, Any]], 
 
 def _variables(raw_variables: dict[str, dict[str, Any]], type_names: dict[str, str], constants: set[str],
                parameters: set[str], translator: Translator) -> dict[str, Variable]:
-    """The non-constant variables; inputs and outputs of components inside the model are locals."""
-    def attribute(raw: dict[str, Any], key: str) -> sympy.Expr | None:
-        node = raw.get(key)
-        return None if node is None else translator.expression(node, events=False)
-
+    """The non-constant variables, arrays as their elements; inputs and outputs of components inside
+    the model are locals."""
     variables: dict[str, Variable] = {}
+    class_name = translator.where
     for name, raw in raw_variables.items():
         if name in constants:
             continue
@@ -245,13 +275,33 @@ def _variables(raw_variables: dict[str, dict[str, Any]], type_names: dict[str, s
             kind = "output"
         else:
             kind = "local"
-        variables[name] = Variable(
-            name=name, kind=kind, value_type=type_names.get(name, "Real"),
-            unit=raw.get("unit") or None, description=raw.get("description") or None,
-            min=_number(attribute(raw, "min")), max=_number(attribute(raw, "max")),
-            nominal=_number(attribute(raw, "nominal")),
-            start=attribute(raw, "start"), binding=attribute(raw, "binding"), symbol=translator.symbols[name])
+        symbol = translator.symbols[name]
+        elements = list(symbol) if isinstance(symbol, Matrix) else [symbol]
+        translator.where = f"{class_name}, declaration of {name}"
+        attributes = {key: _elements(translator, raw.get(key), len(elements), name)
+                      for key in ("min", "max", "nominal", "start", "binding")}
+        for k, element in enumerate(elements):
+            variables[str(element)] = Variable(
+                name=str(element), kind=kind, value_type=type_names.get(name, "Real"),
+                unit=raw.get("unit") or None, description=raw.get("description") or None,
+                min=_number(attributes["min"][k]), max=_number(attributes["max"][k]),
+                nominal=_number(attributes["nominal"][k]), start=attributes["start"][k],
+                binding=attributes["binding"][k], symbol=element)
+    translator.where = class_name
     return variables
+
+
+def _elements(translator: Translator, node: dict[str, Any] | None, n: int, name: str) -> list[sympy.Basic | None]:
+    """An attribute for each of the n elements of a variable (a scalar value applies to all: 'each')."""
+    if node is None:
+        return [None] * n
+    value = translator.expression(node, events=False)
+    if not isinstance(value, Matrix):
+        return [value] * n
+    if len(value) != n:
+        raise BuildError(translator.where, f"the value of '{name}' has {len(value)} elements, the variable {n}",
+                         "give the array a value of its size")
+    return list(value)
 
 
 def _equations(class_name: str, raw_equations: list[dict[str, Any]], raw_variables: dict[str, dict[str, Any]],
@@ -265,13 +315,19 @@ def _equations(class_name: str, raw_equations: list[dict[str, Any]], raw_variabl
         where = fallback if generated else _origin(raw.get("span"), sources, fallback)
         translator.where = f"{class_name}, equation {where}"
         residual = translator.expression(raw["residual"])
+        if isinstance(residual, Matrix):
+            raise BuildError(translator.where, "array equations are not supported outside when-equations",
+                             "write the equation for each element, or use a scalar product")
         if not generated:
             where = _origin(raw.get("span"), sources, fallback, residual)
         equations.append(Equation(residual=residual, origin=where))
     for name, variable in variables.items():
         if variable.kind != "parameter" and variable.binding is not None:
+            if name not in raw_variables:
+                raise BuildError(class_name, f"the array '{name.split('[')[0]}' has a binding equation",
+                                 "write its equation in the equation section")
             translator.where = f"{class_name}, declaration of {name}"
-            residual = variable.symbol - translator.expression(raw_variables[name]["binding"])
+            residual = variable.symbol - as_number(translator.expression(raw_variables[name]["binding"]))
             origin = _origin(raw_variables[name].get("source_span"), sources, f"declaration of {name}")
             equations.append(Equation(residual=residual, origin=origin))
     return equations

@@ -2,7 +2,8 @@
 
 All variables share one array r[] in the generated C. Real variables come first, so a Real
 value reference is the index; Integer and Boolean parameters are stored after them and get
-value references of their own type, numbered from 0. The FMI causality/variability/initial
+value references of their own type, numbered from 0 (Integer and Boolean parameters, then
+Boolean discrete states, then Boolean unknowns). The FMI causality/variability/initial
 combinations chosen here are ones the FMI 2.0 standard allows (section 2.2.7, table of combinations):
 
   parameter with a literal value     parameter / fixed / exact
@@ -12,6 +13,8 @@ combinations chosen here are ones the FMI 2.0 standard allows (section 2.2.7, ta
   state, literal start               output or local / continuous / exact
   state, start from parameters       output or local / continuous / calculated
   state derivative, other unknowns   output or local / continuous / calculated
+  discrete state (when-equations)    output or local / discrete / exact
+  Boolean unknown                    output or local / discrete / calculated
 
 A state's start value is its initial value whether or not it is declared fixed: the embedded
 back end has no initial equations that could determine it otherwise.
@@ -79,11 +82,13 @@ def make_layout(model: FlatModel) -> Layout:
     parameters = [v for v in variables.values() if v.kind == "parameter"]
     inputs = [v for v in variables.values() if v.kind == "input"]
     states = [variables[n] for n in model.states]
-    others = [v for v in variables.values() if v.kind in ("local", "output") and v.name not in model.states]
-    for v in inputs + states + others:
-        if v.value_type != "Real":
-            raise BuildError(where, f"{v.value_type} variable '{v.name}' is not supported unless it is a parameter",
-                             "declare it as Real, or make it a parameter")
+    discrete = [variables[n] for n in model.discrete]
+    others = [v for v in variables.values() if v.kind in ("local", "output") and v.name not in model.states
+              and v.name not in model.discrete]
+    for v in inputs + states + discrete + others:
+        if v.value_type != "Real" and (v.value_type != "Boolean" or v.kind == "input" or v.name in model.states):
+            raise BuildError(where, f"{v.value_type} {v.kind} '{v.name}' is not supported by the embedded back end",
+                             "declare it as Real (Boolean is supported for discrete and algebraic variables)")
     slots: list[Slot] = []
     counters = {"Real": 0, "Integer": 0, "Boolean": 0}
 
@@ -103,7 +108,9 @@ def make_layout(model: FlatModel) -> Layout:
 
     # A parameter that no equation, binding or start value uses was consumed by flattening
     # (an array size, say): changing it would change nothing, so it is exposed as a constant.
-    used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations))
+    used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations),
+                                          *(u.expression.free_symbols for u in model.updates),
+                                          *(s.start.free_symbols | s.interval.free_symbols for s in model.samples))
     for v in variables.values():
         for expr in (v.binding, v.start):
             if expr is not None and expr.free_symbols - {v.symbol}:
@@ -148,13 +155,35 @@ def make_layout(model: FlatModel) -> Layout:
         slot.description = f"time derivative of {state.name}"
         slot.derivative_of = state.index
         derivative_slots.append(slot)
+
+    def add_discrete(v: Variable) -> None:
+        start = _literal(v.start) if v.start is not None else 0.0
+        if start is None:
+            raise BuildError(where, f"discrete state '{v.name}' has a start value that is not a literal",
+                             "give it a literal start value")
+        add(v.name, v.symbol, v.value_type, "output" if v.kind == "output" else "local", "discrete", "exact",
+            KIND_EXACT_START, start, None, v)
+
+    def add_unknown(v: Variable) -> None:
+        add(v.name, v.symbol, v.value_type, "output" if v.kind == "output" else "local",
+            "continuous" if v.value_type == "Real" else "discrete", "calculated", KIND_COMPUTED, None, None, v)
+
+    for v in discrete:
+        if v.value_type == "Real":
+            add_discrete(v)
     for v in others:
-        causality = "output" if v.kind == "output" else "local"
-        add(v.name, v.symbol, "Real", causality, "continuous", "calculated", KIND_COMPUTED, None, None, v)
-    # Integer and Boolean parameters last: Real value references are then the indices 0..n_reals-1.
+        if v.value_type == "Real":
+            add_unknown(v)
+    # Integer and Boolean variables last: Real value references are then the indices 0..n_reals-1.
     for v in parameters:
         if v.value_type != "Real":
             add_parameter(v)
+    for v in discrete:
+        if v.value_type != "Real":
+            add_discrete(v)
+    for v in others:
+        if v.value_type != "Real":
+            add_unknown(v)
     by_symbol = {s.symbol: s for s in slots}
     return Layout(slots=slots, by_symbol=by_symbol, states=state_slots, derivatives=derivative_slots,
                   calculated_order=_calculated_order(where, slots))

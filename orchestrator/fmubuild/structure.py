@@ -1,10 +1,10 @@
 """Structural analysis: match equations to unknowns and sort them into blocks (BLT form).
 
-Unknowns of the continuous equations are the state derivatives and every variable that is
-neither a parameter, an input nor a state. Each equation is matched to one unknown it can be
-solved for (an unknown occurring outside if-conditions); the strongly connected components of
-the dependency graph are the blocks, sorted so that every block only uses values computed
-before it. A block of more than one equation is an algebraic loop.
+Unknowns of the continuous equations are the state derivatives and every variable that is neither a
+parameter, an input, a state nor a discrete state (assigned in when-equations). Each equation is
+matched to one unknown it can be solved for (an unknown occurring outside if-conditions); the
+strongly connected components of the dependency graph are the blocks, sorted so that every block
+only uses values computed before it. A block of more than one equation is an algebraic loop.
 """
 from __future__ import annotations
 
@@ -40,7 +40,7 @@ def unknowns_of(model: FlatModel) -> list[sympy.Symbol]:
     """State derivatives first, then the other time-varying unknowns in declaration order."""
     derivatives = [derivative_symbol(name) for name in model.states]
     others = [v.symbol for v in model.variables.values()
-              if v.kind in ("local", "output") and v.name not in model.states]
+              if v.kind in ("local", "output") and v.name not in model.states and v.name not in model.discrete]
     return derivatives + others
 
 

@@ -17,6 +17,37 @@ from .errors import BuildError
 from .symbolic import RELATION_OPERATORS, IfExpr, EventRelation, make_event_relation, plain_relation
 
 TIME = sympy.Symbol("time", real=True)
+Matrix = sympy.ImmutableMatrix
+
+
+def element_name(name: str, index: tuple[int, ...]) -> str:
+    """Name of an array element, as FMI structured names write it: x[2], A[1,3] (1-based)."""
+    return f"{name}[{','.join(str(i) for i in index)}]"
+
+
+def pre_symbol(symbol: sympy.Symbol) -> sympy.Symbol:
+    """The left limit pre(v) of variable ``symbol``."""
+    return sympy.Symbol(f"pre({symbol})", real=True)
+
+
+def as_number(value: sympy.Basic) -> sympy.Basic:
+    """A Boolean expression as 1/0 (a Boolean variable's symbol already holds 1 or 0)."""
+    if value is sympy.true or value is sympy.false:
+        return sympy.Integer(1 if value is sympy.true else 0)
+    if isinstance(value, sympy.logic.boolalg.Boolean) and not isinstance(value, sympy.Symbol):
+        return IfExpr(value, sympy.Integer(1), sympy.Integer(0))
+    return value
+
+
+def _multiply(a: sympy.Basic, b: sympy.Basic) -> sympy.Basic:
+    """Modelica's *: scalar products of vectors, matrix-vector and matrix-matrix products."""
+    if isinstance(a, Matrix) and isinstance(b, Matrix):
+        if a.shape[1] == 1 and b.shape[1] == 1:
+            return (a.T * b)[0]          # vector * vector: scalar product
+        if a.shape[1] == 1:
+            return b.T * a               # vector * matrix
+        return a * b
+    return a * b
 
 _FUNCTIONS: dict[str, Callable[..., sympy.Expr]] = {
     "Sqrt": sympy.sqrt, "Exp": sympy.exp, "Log": sympy.log,
@@ -28,9 +59,10 @@ _FUNCTIONS: dict[str, Callable[..., sympy.Expr]] = {
 
 _ARITHMETIC = {
     "Add": lambda a, b: a + b, "Sub": lambda a, b: a - b,
-    "Mul": lambda a, b: a * b, "Div": lambda a, b: a / b, "Exp": lambda a, b: a ** b,
+    "Mul": _multiply, "Div": lambda a, b: a / b, "Exp": lambda a, b: a ** b,
     "AddElem": lambda a, b: a + b, "SubElem": lambda a, b: a - b,
-    "MulElem": lambda a, b: a * b, "DivElem": lambda a, b: a / b, "ExpElem": lambda a, b: a ** b,
+    "MulElem": lambda a, b: a.multiply_elementwise(b) if isinstance(a, Matrix) and isinstance(b, Matrix) else a * b,
+    "DivElem": lambda a, b: a / b, "ExpElem": lambda a, b: a ** b,
 }
 
 
@@ -59,14 +91,19 @@ class RelationTable:
 class Translator:
     """Turns flat expression JSON into sympy for one model.
 
-    symbols: variable name -> sympy Symbol; time_varying: names whose value changes in time
-    (relations on anything else need no event); where: text naming the class, for errors.
+    symbols: variable name -> sympy Symbol (or, for an array, the Matrix of its elements);
+    time_varying: names whose value changes in time (relations on anything else need no event);
+    where: text naming the class, for errors; sizes: literal Integer parameters (array sizes);
+    in_when: translating a when-equation (pre() allowed); pre_used: symbols read through pre().
     """
 
-    symbols: dict[str, sympy.Symbol]
+    symbols: dict[str, sympy.Basic]
     time_varying: set[str]
     relations: RelationTable
     where: str
+    sizes: dict[sympy.Symbol, sympy.Integer] = field(default_factory=dict)
+    in_when: bool = False
+    pre_used: set[sympy.Symbol] = field(default_factory=set)
 
     def expression(self, node: dict[str, Any], events: bool = True) -> sympy.Basic:
         """Translate ``node``; ``events`` is False inside noEvent and in parameter bindings."""
@@ -89,15 +126,35 @@ class Translator:
 
     def _VarRef(self, body: dict[str, Any], events: bool) -> sympy.Basic:
         name = body["name"]["name"]
-        if body.get("subscripts"):
-            raise BuildError(self.where, f"array access {name}[...] is not supported",
-                             "use scalar variables in the models compiled to FMUs")
         if name == "time":
             return TIME
         if name not in self.symbols:
             raise BuildError(self.where, f"reference to unknown variable '{name}'",
                              "check that the variable is declared in the class")
+        if body.get("subscripts"):
+            raise BuildError(self.where, f"array access {name}[...] is not supported",
+                             "use whole arrays (A*x) or scalar variables in the models compiled to FMUs")
         return self.symbols[name]
+
+    def _size(self, value: sympy.Basic) -> int:
+        """A literal array size (Integer parameters with literal values substituted)."""
+        value = value.xreplace(self.sizes) if isinstance(value, sympy.Basic) else value
+        if not isinstance(value, sympy.Basic) or value.free_symbols or not value.is_integer:
+            raise BuildError(self.where, f"array size '{value}' is not a literal Integer",
+                             "give the Integer parameter that sets it a literal value")
+        return int(value)
+
+    def _Array(self, body: dict[str, Any], events: bool) -> Matrix:
+        """{a, b}: a column vector; {{a, b}, {c, d}}: a matrix, row by row."""
+        elements = [self.expression(e, events) for e in body["elements"]]
+        if all(isinstance(e, Matrix) and e.shape[1] == 1 for e in elements):
+            if len({len(e) for e in elements}) != 1:
+                raise BuildError(self.where, "the rows of an array literal differ in length", "give every row "
+                                 "the same number of elements")
+            return Matrix([list(e) for e in elements])
+        if any(isinstance(e, Matrix) for e in elements):
+            raise BuildError(self.where, "array literal of mixed scalars and arrays", "use vectors or matrices")
+        return Matrix(elements)
 
     def _Unary(self, body: dict[str, Any], events: bool) -> sympy.Basic:
         operand = self.expression(body["rhs"], events)
@@ -115,7 +172,12 @@ class Translator:
         lhs = self.expression(body["lhs"], events)
         rhs = self.expression(body["rhs"], events)
         if op in _ARITHMETIC:
-            return _ARITHMETIC[op](lhs, rhs)
+            if isinstance(lhs, Matrix) != isinstance(rhs, Matrix) and op in ("Add", "Sub", "AddElem", "SubElem"):
+                raise BuildError(self.where, f"{op} of an array and a scalar", "use arrays of the same size")
+            try:
+                return _ARITHMETIC[op](as_number(lhs), as_number(rhs))
+            except sympy.ShapeError as error:
+                raise BuildError(self.where, f"array sizes do not match: {error}", "check the array sizes") from None
         if op in RELATION_OPERATORS:
             return self.relation(RELATION_OPERATORS[op], lhs, rhs, events)
         if op == "And":
@@ -150,6 +212,10 @@ class Translator:
             return self.expression(raw[1], events)
         if name == "Homotopy":
             return self.expression(raw[0], events)
+        if name == "Pre":
+            return self._pre(raw[0])
+        if name in ("Zeros", "Ones", "Fill"):
+            return self._filled(name, raw)
         args = [self.expression(a, events) for a in raw]
         if name == "Der":
             if not isinstance(args[0], sympy.Symbol):
@@ -171,6 +237,30 @@ class Translator:
             return IfExpr(self.relation(operator, a, b, events), a, b)
         raise BuildError(self.where, f"built-in function {name.lower()}() is not supported",
                          "use der, abs, sign, min, max, sqrt, exp, log, trigonometric functions, noEvent or smooth")
+
+    def _pre(self, node: dict[str, Any]) -> sympy.Basic:
+        if not self.in_when:
+            raise BuildError(self.where, "pre() outside a when-equation is not supported by the embedded back end",
+                             "use pre() only in the body of a when sample(...) equation, or build with COMPILER=omc")
+        value = self.expression(node, False)
+        variables = list(value) if isinstance(value, Matrix) else [value]
+        if not all(isinstance(v, sympy.Symbol) for v in variables):
+            raise BuildError(self.where, "pre() of an expression", "apply pre() to a variable")
+        self.pre_used.update(variables)
+        if isinstance(value, Matrix):
+            return value.applyfunc(pre_symbol)
+        return pre_symbol(value)
+
+    def _filled(self, name: str, raw: list[dict[str, Any]]) -> Matrix:
+        """zeros(n[, m]), ones(n[, m]), fill(value, n[, m])."""
+        value = {"Zeros": sympy.Integer(0), "Ones": sympy.Integer(1)}.get(name)
+        if name == "Fill":
+            value, raw = self.expression(raw[0], False), raw[1:]
+        sizes = [self._size(self.expression(a, False)) for a in raw]
+        if len(sizes) not in (1, 2):
+            raise BuildError(self.where, f"{name.lower()}() with {len(sizes)} sizes", "use vectors or matrices")
+        rows, columns = sizes[0], sizes[1] if len(sizes) == 2 else 1
+        return Matrix(rows, columns, [value] * (rows * columns))
 
     def _FunctionCall(self, body: dict[str, Any], events: bool) -> sympy.Basic:
         raise BuildError(self.where,

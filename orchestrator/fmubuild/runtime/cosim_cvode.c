@@ -192,39 +192,27 @@ int cosim_start(Instance *inst)
     return 0;
 }
 
-int cosim_step(Instance *inst, double t, double h)
+/* Integrate from the current time to target (a communication point or a sample tick), handling
+ * the state events on the way. */
+static int integrate_to(Instance *inst, double target)
 {
-    double t_end = t + h;
-    if (fabs(t - inst->model.time) > 1e-9 * fmax(1.0, fabs(t))) {
-        instance_log(inst, fmi2Error, "logStatusError",
-                     "fmi2DoStep: currentCommunicationPoint %.17g differs from the FMU's time %.17g", t,
-                     inst->model.time);
-        return 1;
-    }
-    if (inst->solver == NULL) {
-        inst->model.time = t_end;
-        inst->dirty = 0;
-        return handle_event(inst);
-    }
     CosimSolver *s = inst->solver;
-    if (inst->inputs_changed) {
-        inst->inputs_changed = 0;
-        if (handle_event(inst) != 0 || restart(inst) != 0) {
-            return 1;
-        }
+    if (s == NULL) {
+        inst->model.time = target;
+        return 0;
     }
-    if (CVodeSetStopTime(s->cvode, t_end) != CV_SUCCESS) {
+    if (CVodeSetStopTime(s->cvode, target) != CV_SUCCESS) {
         return 1;
     }
     double t_reached = inst->model.time;
     int events = 0;
-    while (t_reached < t_end) {
-        int flag = CVode(s->cvode, t_end, s->y, &t_reached, CV_NORMAL);
+    while (t_reached < target) {
+        int flag = CVode(s->cvode, target, s->y, &t_reached, CV_NORMAL);
         load_states(inst, t_reached, N_VGetArrayPointer(s->y));
         if (flag == CV_ROOT_RETURN) {
             instance_log(inst, fmi2OK, "logEvents", "state event at t = %.17g", t_reached);
             if (++events > MAX_EVENTS_PER_STEP || handle_event(inst) != 0 || restart(inst) != 0 ||
-                CVodeSetStopTime(s->cvode, t_end) != CV_SUCCESS) {
+                CVodeSetStopTime(s->cvode, target) != CV_SUCCESS) {
                 if (events > MAX_EVENTS_PER_STEP) {
                     instance_log(inst, fmi2Error, "logStatusError", "more than %d events in one step at t = %g",
                                  MAX_EVENTS_PER_STEP, t_reached);
@@ -238,7 +226,45 @@ int cosim_step(Instance *inst, double t, double h)
             break;
         }
     }
-    load_states(inst, t_end, N_VGetArrayPointer(s->y));
+    load_states(inst, target, N_VGetArrayPointer(s->y));
+    return 0;
+}
+
+int cosim_step(Instance *inst, double t, double h)
+{
+    double t_end = t + h;
+    if (fabs(t - inst->model.time) > 1e-9 * fmax(1.0, fabs(t))) {
+        instance_log(inst, fmi2Error, "logStatusError",
+                     "fmi2DoStep: currentCommunicationPoint %.17g differs from the FMU's time %.17g", t,
+                     inst->model.time);
+        return 1;
+    }
+    if (inst->inputs_changed) {
+        inst->inputs_changed = 0;
+        if (handle_event(inst) != 0 || (inst->solver != NULL && restart(inst) != 0)) {
+            return 1;
+        }
+    }
+    /* Segments up to each sample tick inside the step, then to the communication point; a tick
+     * within the sample tolerance of t_end fires at t_end. */
+    for (;;) {
+        double tick = samples_next_time(inst);
+        double target = tick < t_end - 1e-9 * (fabs(t_end) + h) ? tick : t_end;
+        int fired = 0;
+        if (integrate_to(inst, target) != 0 || samples_fire_due(inst, &fired) != 0) {
+            return 1;
+        }
+        if (fired && inst->solver != NULL && restart(inst) != 0) {
+            return 1;
+        }
+        if (target == t_end) {
+            if (!fired && inst->solver == NULL && handle_event(inst) != 0) {
+                return 1;
+            }
+            break;
+        }
+    }
+    inst->model.time = t_end;
     inst->dirty = 1;
     return instance_update(inst) == fmi2OK ? 0 : 1;
 }

@@ -59,6 +59,7 @@ static void reset_to_start(Instance *inst)
 {
     memset(inst->model.r, 0, model_n_variables * sizeof(double));
     memset(inst->model.relation, 0, (model_n_relations + 1) * sizeof(int));
+    memset(inst->model.pre, 0, (model_n_pre + 1) * sizeof(double));
     model_set_start_values(&inst->model);
     inst->model.time = 0.0;
     inst->model.event_mode = 1;
@@ -151,8 +152,15 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->model.pivot = allocate(inst, model_largest_loop, sizeof(size_t));
     inst->indicators = allocate(inst, model_n_relations, sizeof(double));
     inst->states = allocate(inst, model_n_states, sizeof(double));
+    inst->model.pre = allocate(inst, model_n_pre + 1, sizeof(double));
+    inst->sample_start = allocate(inst, model_n_samples, sizeof(double));
+    inst->sample_interval = allocate(inst, model_n_samples, sizeof(double));
+    inst->sample_count = allocate(inst, model_n_samples, sizeof(double));
+    inst->sample_active = allocate(inst, model_n_samples, sizeof(int));
     if (name == NULL || inst->model.r == NULL || inst->model.relation == NULL || inst->model.work == NULL ||
-        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL) {
+        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL || inst->model.pre == NULL ||
+        inst->sample_start == NULL || inst->sample_interval == NULL || inst->sample_count == NULL ||
+        inst->sample_active == NULL) {
         fmi2FreeInstance(inst);
         return NULL;
     }
@@ -179,6 +187,11 @@ void fmi2FreeInstance(fmi2Component c)
     release(inst->model.pivot);
     release(inst->indicators);
     release(inst->states);
+    release(inst->model.pre);
+    release(inst->sample_start);
+    release(inst->sample_interval);
+    release(inst->sample_count);
+    release(inst->sample_active);
     release((void *)inst->instance_name);
     release(inst);
 }
@@ -226,16 +239,17 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
         return fmi2Error;
     }
     inst->dirty = 1;
-    if (instance_update(inst) != fmi2OK) {
+    if (instance_update(inst) != fmi2OK || samples_schedule(inst) != 0) {
         inst->state = STATE_ERROR;
         return fmi2Error;
     }
     if (inst->type == fmi2ModelExchange) {
-        inst->state = STATE_EVENT;
+        inst->state = STATE_EVENT;   /* ticks at the start time fire in fmi2NewDiscreteStates */
         return fmi2OK;
     }
     inst->model.event_mode = 0;
-    if (cosim_start(inst) != 0) {
+    int fired = 0;
+    if (samples_fire_due(inst, &fired) != 0 || cosim_start(inst) != 0) {
         inst->state = STATE_ERROR;
         return fmi2Error;
     }
@@ -508,18 +522,22 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
     if (not_allowed(inst, "fmi2NewDiscreteStates", STATE_EVENT)) {
         return fmi2Error;
     }
+    int fired = 0;
+    if (samples_fire_due(inst, &fired) != 0) {
+        return fmi2Error;
+    }
     inst->dirty = 1;
     if (instance_update(inst) != fmi2OK) {
         return fmi2Error;
     }
-    /* One evaluation in event mode gives relations and unknowns that agree: there are no
-     * discrete states whose update could need another iteration. */
+    /* One evaluation in event mode gives relations and unknowns that agree, and the discrete
+     * updates read only pre() values: no further iteration is needed. */
     info->newDiscreteStatesNeeded = fmi2False;
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = fmi2False;
-    info->nextEventTimeDefined = fmi2False;
-    info->nextEventTime = 0.0;
+    info->nextEventTimeDefined = model_n_samples > 0 ? fmi2True : fmi2False;
+    info->nextEventTime = model_n_samples > 0 ? samples_next_time(inst) : 0.0;
     return fmi2OK;
 }
 

@@ -32,6 +32,10 @@ typedef struct {
     double start_time;       /* [s] */
     double *indicators;      /* model_n_relations event indicators */
     double *states;          /* model_n_states scratch values */
+    double *sample_start;    /* model_n_samples clocks: start time [s] */
+    double *sample_interval; /* interval [s] */
+    double *sample_count;    /* index k of each clock's next tick start + k*interval */
+    int *sample_active;      /* scratch: the clocks ticking at the current event */
     CosimSolver *solver;     /* Co-Simulation only */
 } Instance;
 
@@ -41,6 +45,11 @@ void instance_log(Instance *inst, fmi2Status status, const char *category, const
 #endif
     ;
 fmi2Status instance_update(Instance *inst);
+
+/* Sample clocks (samples.c): schedule from the start time, next tick, and the ticks due now. */
+int samples_schedule(Instance *inst);
+double samples_next_time(const Instance *inst);
+int samples_fire_due(Instance *inst, int *fired);
 
 /* Co-Simulation integrator: created once per instance, restarted at each initialization. */
 int cosim_create(Instance *inst);

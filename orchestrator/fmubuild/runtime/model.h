@@ -5,6 +5,11 @@
  * noEvent keep their value in relation[] between events: they are re-evaluated only while
  * event_mode is set, and their event indicator is reported to the importer (ME) or to CVODE's
  * root finder (CS).
+ *
+ * Discrete states (variables assigned in when sample(...) equations) change only at the sample
+ * instants start + k*interval: there the runtime evaluates the model with the values held just
+ * before (relations frozen), copies the variables read through pre() into pre[], applies the
+ * updates of the active samples and evaluates again in event mode.
  */
 #ifndef BBW_MODEL_H
 #define BBW_MODEL_H
@@ -14,6 +19,7 @@
 typedef struct {
     double time;        /* [s] */
     double *r;          /* all variables, by index */
+    double *pre;        /* left limits pre(v) of the variables the discrete updates read */
     int *relation;      /* frozen relation values */
     int event_mode;     /* nonzero: relations take their current value */
     double *work;       /* scratch for algebraic loops: model_largest_loop * (model_largest_loop + 3) */
@@ -38,6 +44,8 @@ extern const size_t model_n_relations;
 extern const size_t model_largest_loop;
 extern const size_t model_n_integers;
 extern const size_t model_n_booleans;
+extern const size_t model_n_samples;          /* sample(start, interval) clocks */
+extern const size_t model_n_pre;              /* entries of ModelData.pre */
 extern const size_t model_state_index[];      /* model_n_states entries (at least one) */
 extern const size_t model_derivative_index[]; /* same order */
 extern const double model_state_nominal[];
@@ -54,6 +62,12 @@ void model_compute_parameters(ModelData *m, int initialize_states);
 int model_evaluate(ModelData *m);
 /* model_n_relations event indicators from the current values. */
 void model_event_indicators(ModelData *m, double *z);
+/* Start time and interval [s] of each sample clock (from the parameters). */
+void model_samples(ModelData *m, double *start, double *interval);
+/* pre[] from the current values. */
+void model_store_pre(ModelData *m);
+/* The discrete updates of the clocks with active[i] nonzero, from pre[] and the parameters. */
+void model_sample_update(ModelData *m, const int *active);
 
 /* Relation i with current value now: re-evaluated in event mode, frozen otherwise. */
 static inline int model_relation(ModelData *m, size_t i, int now)

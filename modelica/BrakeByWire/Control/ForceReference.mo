@@ -1,0 +1,14 @@
+within BrakeByWire.Control;
+block ForceReference "Clamp-force reference of the closed-loop scenarios: a step to F_target at t = 0, or a ramp at rate saturating there"
+  parameter Real F_target(unit="N") = 10e3 "Final clamp force";
+  parameter Real rate(unit="N/s", min=0) = 0 "Ramp rate (0: a step to F_target at t = 0)";
+  BrakeByWire.Interfaces.RealOutput F_ref(unit="N") "Clamp-force reference"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+equation
+  F_ref = if rate > 0 then min(rate*time, F_target) else F_target;
+  annotation (Documentation(info="<html>
+<p><code>orchestrator.scenarios.Scenario.reference</code> as a block (<code>rate = 0</code> for the step, whose
+rate there is infinite): the signal source of the closed loops exported as SSP.</p></html>"),
+    Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Line(points={{-80,-60},{0,40},{80,40}}, color={0,0,127})}));
+end ForceReference;
