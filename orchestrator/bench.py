@@ -1,10 +1,11 @@
 """Benchmark of one nonlinear evaluation per actuator: the fast closed loop vs the reference loop.
 
 An evaluation is what the nonlinear optimization (issue 5) does per candidate: the controller
-redesign, the 2 s closed loop on the 10 kN step and the metrics. Three paths:
+redesign, the 2 s closed loop on the 10 kN step and the metrics. Four paths:
 
 * ``fast`` (the default): ``orchestrator.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
 * ``fmu_python``: ``closed_loop.run`` with ``FMUPlant`` (plant FMU through Co-Simulation, Python master);
+* ``all_fmu``: ``fmu_loop.FMUClosedLoop`` (plant FMU and controller FMU, Python master between them);
 * ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
 
 ``evaluations()`` times each (median, min, max of several runs, after one warm-up run that
@@ -32,6 +33,7 @@ import numpy as np
 
 from . import ACTUATORS, closed_loop, fastloop
 from .control.cascade import design
+from .fmu_loop import FMUClosedLoop
 from .fmu_plant import FMUPlant
 from .control.discrete import sampled_controllers
 from .metrics import metrics
@@ -61,7 +63,8 @@ def evaluations(actuators=ACTUATORS, fast_runs: int = 20, reference_runs: int = 
     """Time and compare the paths per actuator; returns {'evaluation', 'accuracy', 'profile'} records.
 
     Paths: ``fast`` (the default), ``fmu_python`` (plant FMU through Co-Simulation, Python master
-    and controllers) and ``reference`` (Python master, reference plant)."""
+    and controllers), ``all_fmu`` (plant and controller FMUs) and ``reference`` (Python master,
+    reference plant)."""
     scenario = SCENARIOS["step"]
     evaluation, accuracy, profile = [], [], []
     for actuator in actuators:
@@ -70,12 +73,15 @@ def evaluations(actuators=ACTUATORS, fast_runs: int = 20, reference_runs: int = 
         fast = lambda: metrics(fastloop.run(actuator, p, scenario))                       # noqa: E731
         reference = lambda: metrics(closed_loop.run(actuator, p, scenario))               # noqa: E731
         fmu_python = lambda: metrics(closed_loop.run(actuator, p, scenario, plant=fmu_plant))  # noqa: E731
+        all_fmu_loop = FMUClosedLoop(actuator)
+        all_fmu = lambda: metrics(all_fmu_loop.run(p, scenario))                           # noqa: E731
         fast()                                                     # warm-up: kernel build, FMU open
         fast_times, fast_metrics = _timed(fast, fast_runs)
         reference_times, reference_metrics = _timed(reference, reference_runs)
         fmu_python_times, _ = _timed(fmu_python, reference_runs)
+        all_fmu_times, _ = _timed(all_fmu, reference_runs)
         records = [_record(actuator, "fast", fast_times), _record(actuator, "fmu_python", fmu_python_times),
-                   _record(actuator, "reference", reference_times)]
+                   _record(actuator, "all_fmu", all_fmu_times), _record(actuator, "reference", reference_times)]
         for r in records:
             r["speedup_vs_reference"] = records[-1]["median_s"] / r["median_s"]
         evaluation += records
