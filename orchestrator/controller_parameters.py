@@ -16,7 +16,7 @@ import numpy as np
 
 from .closed_loop import motor_aids
 from .control.cascade import CascadeDesign, design
-from .control.discrete import (CONTROL_RATE, CURRENT_LIMIT, EHB_DEADBAND, FRICTION_BAND, VOLTAGE_LIMIT,
+from .control.discrete import (CONTACT_FORCE, CONTROL_RATE, CURRENT_LIMIT, EHB_DEADBAND, FRICTION_BAND, VOLTAGE_LIMIT,
                                SampledController, sampled_controllers)
 from .parameters import check_values
 
@@ -50,7 +50,7 @@ def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: f
     _, approach = motor_aids(actuator, p)
     values |= {"k_aw_current": float(current.k_aw), "k_aw_speed": float(speed.k_aw), "V_max": VOLTAGE_LIMIT,
                "I_max": CURRENT_LIMIT, "band": FRICTION_BAND,
-               "omega_approach": float(approach.omega_approach),
+               "omega_approach": float(approach.omega_approach), "F_contact": CONTACT_FORCE,
                "compensate_friction": float(compensate_friction)}
     values |= {name: float(p[name]) for name in ("C", "G", "tau_s", "omega_s", "j", "K_t")}
     return values

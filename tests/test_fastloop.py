@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import re
 import tempfile
 from dataclasses import replace
 from pathlib import Path
@@ -69,18 +70,28 @@ def _sign_flipped(design, loops):
     return replace(design, loops=tuple(new))
 
 
+def _failure_of(function) -> str:
+    with pytest.raises(ClosedLoopFailure) as failure:
+        function()
+    return str(failure.value)
+
+
 def test_a_diverging_design_fails_cleanly_like_the_reference(fmus):
-    """EMB: the pads run into the caliper at full voltage; EWB: the controller states overflow to NaN."""
-    p = parameter_set("EMB", "paper_nl")
-    flipped = _sign_flipped(cascade.design("EMB", p), (0, 1))
-    with pytest.raises(ClosedLoopFailure, match=r"EMB closed loop diverged at t = 0\.2145 s: F_cl = .* beyond"):
-        fastloop.run("EMB", p, SCENARIOS["step"], controller_design=flipped, fmu=fmus["EMB"])
-    p = parameter_set("EWB", "initial")
-    flipped = _sign_flipped(cascade.design("EWB", p), (0, 1))
-    with pytest.raises(ClosedLoopFailure, match=r"EWB closed loop diverged at t = 0\.1808 s: controller signals "
-                                                r"not finite .*'I_ref': nan"):
-        fastloop.run("EWB", p, SCENARIOS["step"], controller_design=flipped, fmu=fmus["EWB"])
+    """EMB: the pads run into the caliper at full voltage; EWB: the controller states overflow to NaN.
+    The fast path fails at the same sample and for the same reason as the reference loop."""
+    cases = (("EMB", "paper_nl", r"EMB closed loop diverged at t = (\d\.\d+) s: F_cl = .* beyond"),
+             ("EWB", "initial", r"EWB closed loop diverged at t = (\d\.\d+) s: controller signals not finite"))
+    for actuator, set_name, pattern in cases:
+        p = parameter_set(actuator, set_name)
+        flipped = _sign_flipped(cascade.design(actuator, p), (0, 1))
+        fast = _failure_of(lambda: fastloop.run(actuator, p, SCENARIOS["step"], controller_design=flipped,
+                                                fmu=fmus[actuator]))
+        reference = _failure_of(lambda: closed_loop.run(actuator, p, SCENARIOS["step"], controller_design=flipped))
+        fast_time, reference_time = (re.match(pattern, text) for text in (fast, reference))
+        assert fast_time and reference_time, (fast, reference)
+        assert fast_time.group(1) == reference_time.group(1), (fast, reference)
     # the instance is reusable after a failure
+    p = parameter_set("EWB", "initial")
     assert metrics(fastloop.run("EWB", p, SCENARIOS["step"], fmu=fmus["EWB"])).settling_time_s < 2.0
 
 

@@ -130,6 +130,12 @@ APPROACH_SPEED = 2e-3
 """Pad speed [m/s] at which the clearance is closed before the force loop takes over (0.15 mm in 75 ms)."""
 
 
+CONTACT_FORCE = 1.0
+"""Clamp force [N] that counts as first contact for the clearance approach: far below the 2 %
+settling band, and above zero so that a plant whose contact force is sampled at events (an FMU's
+max(x - x_0, 0)) and one evaluated continuously hand over at the same sample."""
+
+
 @dataclass
 class ClearanceApproach:
     """Closes the pad clearance at a fixed speed; the force loop starts from rest at first contact.
@@ -137,9 +143,9 @@ class ClearanceApproach:
     The force loop is designed on the in-contact plant (Eq 22). Inside the clearance F_cl stays
     zero, the loop's integrator winds up while the pads travel, and the force overshoots at
     contact (by 3-30 % for Table 1's EMB sets); with stiction an overshoot beyond 2 % freezes. So
-    until the first contact (F_cl > 0), while more force is asked for, the speed reference is the
-    approach speed and the force controller is held at rest; from first contact on the force loop
-    is in charge for the rest of the run.
+    until the first contact, while more force is asked for, the speed reference is the
+    approach speed and the force controller is held at rest; from first contact (F_cl above
+    CONTACT_FORCE) on the force loop is in charge for the rest of the run.
     """
 
     omega_approach: float
@@ -147,5 +153,5 @@ class ClearanceApproach:
     touched: bool = False
 
     def active(self, force_ref: float, force: float) -> bool:
-        self.touched = self.touched or force > 0.0
+        self.touched = self.touched or force > CONTACT_FORCE
         return not self.touched and force_ref > 0.0

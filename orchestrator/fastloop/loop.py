@@ -22,7 +22,8 @@ from .. import ACTUATORS
 from ..closed_loop import (FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, frame_columns, motor_aids,
                            plant_units)
 from ..control.cascade import CascadeDesign, design
-from ..control.discrete import CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController, sampled_controllers
+from ..control.discrete import (CONTACT_FORCE, CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController,
+                                sampled_controllers)
 from ..parameters import check_values
 from ..scenarios import Scenario
 from ..stiff import MAX_ITERATIONS, TOLERANCE
@@ -125,6 +126,7 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
     if actuator != "EHB":
         friction, approach = motor_aids(actuator, p, compensate_friction)
         problem.omega_approach = approach.omega_approach
+        problem.contact_force = CONTACT_FORCE
         if friction is not None:
             problem.friction_on = 1
             problem.friction[:] = [friction.C, friction.G, friction.tau_s, friction.omega_s, friction.j, friction.K_t]

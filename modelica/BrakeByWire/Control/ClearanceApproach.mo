@@ -1,6 +1,7 @@
 within BrakeByWire.Control;
 block ClearanceApproach "Closes the pad clearance at a fixed speed; the force loop takes over at first contact"
   parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period";
+  parameter Real F_contact(unit="N") = 1 "Clamp force that counts as first contact";
   BrakeByWire.Interfaces.RealInput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
@@ -10,14 +11,14 @@ block ClearanceApproach "Closes the pad clearance at a fixed speed; the force lo
   discrete Boolean touched_before(start=false, fixed=true) "Contact seen at an earlier sample";
   Boolean touched "Contact seen up to now";
 equation
-  touched = touched_before or F_cl > 0;
+  touched = touched_before or F_cl > F_contact;
   active = not touched and F_ref > 0;
   when sample(Ts, Ts) then
     touched_before = pre(touched);
   end when;
   annotation (Documentation(info="<html>
 <p><code>orchestrator.control.discrete.ClearanceApproach</code>: the pads touch at the first sample with
-<code>F_cl &gt; 0</code>; until then, while <code>F_ref &gt; 0</code>, the speed reference is the approach speed and
+<code>F_cl &gt; F_contact</code>; until then, while <code>F_ref &gt; 0</code>, the speed reference is the approach speed and
 the force controller is held at rest. The decision of a sample is remembered at the next one.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="x_0")}));

@@ -50,6 +50,7 @@ typedef struct {
     double friction[6];             /* C, G, tau_s, omega_s, j, K_t of the LuGre feed-forward */
     double friction_band;           /* [N] */
     double omega_approach;          /* clearance approach speed [rad/s] */
+    double contact_force;           /* clamp force that counts as first contact [N] */
     double deadband;                /* EHB valves closed below this force error [N] */
     double force_limit;             /* [N] */
     double newton_tol;              /* Newton stops when every correction < tol * scale */

@@ -112,7 +112,7 @@ static void control(const bbw_problem *p, cascade *k, double F_ref, const double
         return;
     }
     double omega_ref, I_ref;
-    k->touched = k->touched || y[F_CL] > 0.0;
+    k->touched = k->touched || y[F_CL] > p->contact_force;
     if (!k->touched && F_ref > 0.0) {
         controller_reset(&k->c[2]);
         omega_ref = p->omega_approach;
