@@ -158,7 +158,8 @@ def motor_aids(actuator: str, p: Mapping[str, float],
     """The friction feed-forward (None when not compensated) and clearance approach of a motor actuator."""
     friction = (FrictionFeedforward(p["C"], p["G"], p["tau_s"], p["omega_s"], p["j"], p["K_t"])
                 if compensate_friction else None)
-    return friction, ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p))
+    return friction, ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p),
+                                       enabled=p["x_0"] > 0)
 
 
 def plant_units(actuator: str, which: str) -> tuple[tuple[str, str], ...]:

@@ -51,6 +51,7 @@ def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: f
     values |= {"k_aw_current": float(current.k_aw), "k_aw_speed": float(speed.k_aw), "V_max": VOLTAGE_LIMIT,
                "I_max": CURRENT_LIMIT, "band": FRICTION_BAND,
                "omega_approach": float(approach.omega_approach), "F_contact": CONTACT_FORCE,
+               "approach_on": float(approach.enabled),
                "compensate_friction": float(compensate_friction)}
     values |= {name: float(p[name]) for name in ("C", "G", "tau_s", "omega_s", "j", "K_t")}
     return values

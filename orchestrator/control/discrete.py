@@ -150,8 +150,10 @@ class ClearanceApproach:
 
     omega_approach: float
     """Motor speed [rad/s] that moves the pads at APPROACH_SPEED."""
+    enabled: bool = True
+    """False for an actuator without clearance (x_0 = 0): the pads touch from the start."""
     touched: bool = False
 
     def active(self, force_ref: float, force: float) -> bool:
         self.touched = self.touched or force > CONTACT_FORCE
-        return not self.touched and force_ref > 0.0
+        return self.enabled and not self.touched and force_ref > 0.0

@@ -35,7 +35,7 @@ class Problem(ctypes.Structure):
                 ("n_states", c_int), ("state_scale", POINTER(c_double)),
                 ("n_controllers", c_int), ("controllers", POINTER(c_double)),
                 ("friction_on", c_int), ("friction", c_double * 6), ("friction_band", c_double),
-                ("omega_approach", c_double), ("contact_force", c_double), ("deadband", c_double), ("force_limit", c_double),
+                ("omega_approach", c_double), ("contact_force", c_double), ("approach_on", c_int), ("deadband", c_double), ("force_limit", c_double),
                 ("newton_tol", c_double), ("newton_max_iter", c_int)]
 
 

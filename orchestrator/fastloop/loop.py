@@ -127,6 +127,7 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
         friction, approach = motor_aids(actuator, p, compensate_friction)
         problem.omega_approach = approach.omega_approach
         problem.contact_force = CONTACT_FORCE
+        problem.approach_on = int(approach.enabled)
         if friction is not None:
             problem.friction_on = 1
             problem.friction[:] = [friction.C, friction.G, friction.tau_s, friction.omega_s, friction.j, friction.K_t]

@@ -22,6 +22,7 @@ block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current l
   parameter Real I_max(unit="A", min=0) = 25 "Motor current limit";
   parameter Real omega_approach(unit="rad/s") = 0 "Motor speed that closes the clearance at the approach speed";
   parameter Real F_contact(unit="N") = 1 "Clamp force that counts as first contact";
+  parameter Real approach_on(unit="1") = 1 "1: close the clearance first; 0: the actuator has no clearance";
   parameter Boolean compensate_friction = true "Add the friction feed-forward current to the speed loop";
   parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
   parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Growth of the friction levels with the clamp force, Eq 10d";
@@ -54,7 +55,7 @@ block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current l
   BrakeByWire.Control.Limiter voltageLimit(lower=-V_max, upper=V_max) "Voltage limit on the current controller's output";
   BrakeByWire.Control.FrictionFeedforward friction(C=C, G=G, tau_s=tau_s, omega_s=omega_s, j=j, K_t=K_t, band=band)
     "Friction feed-forward current";
-  BrakeByWire.Control.ClearanceApproach approach(Ts=Ts, F_contact=F_contact) "Clearance approach at a fixed pad speed";
+  BrakeByWire.Control.ClearanceApproach approach(Ts=Ts, F_contact=F_contact, enabled=approach_on) "Clearance approach at a fixed pad speed";
 equation
   approach.F_ref = F_ref;
   approach.F_cl = F_cl;

@@ -51,6 +51,7 @@ typedef struct {
     double friction_band;           /* [N] */
     double omega_approach;          /* clearance approach speed [rad/s] */
     double contact_force;           /* clamp force that counts as first contact [N] */
+    int approach_on;                /* 0 for an actuator without clearance (x_0 = 0) */
     double deadband;                /* EHB valves closed below this force error [N] */
     double force_limit;             /* [N] */
     double newton_tol;              /* Newton stops when every correction < tol * scale */

@@ -113,7 +113,7 @@ static void control(const bbw_problem *p, cascade *k, double F_ref, const double
     }
     double omega_ref, I_ref;
     k->touched = k->touched || y[F_CL] > p->contact_force;
-    if (!k->touched && F_ref > 0.0) {
+    if (p->approach_on && !k->touched && F_ref > 0.0) {
         controller_reset(&k->c[2]);
         omega_ref = p->omega_approach;
     } else {
