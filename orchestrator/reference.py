@@ -233,7 +233,8 @@ def _frame(eq: ActuatorEquations, t, X, U, p) -> pd.DataFrame:
     for xi, ui in zip(X, U):
         row = {f"{n} [{unit}]": ui[n] for n, unit in eq.inputs}
         row.update({f"{n} [{unit}]": v for (n, unit), v in zip(eq.states, xi)})
-        row.update({f"{n} [{unit}]": eq.signals(xi, ui, p)[n] for n, unit in eq.outputs})
+        signals = eq.signals(xi, ui, p)
+        row.update({f"{n} [{unit}]": signals[n] for n, unit in eq.outputs})
         rows.append(row)
     frame = pd.DataFrame(rows)
     frame.insert(0, "time [s]", t)
