@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test fmus optimize figures bench clean distclean venv system-packages
+.PHONY: all test fmus optimize figures bench soak clean distclean venv system-packages
 
 all: fmus
 
@@ -53,6 +53,11 @@ optimize: fmus
 # Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
 bench: fmus
 	$(PY) -m orchestrator.bench --json results/bench.json
+
+# SOAK consecutive evaluations in one process, memory sampled as they go, into results/soak.json.
+SOAK ?= 10000
+soak: fmus
+	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

@@ -8,13 +8,15 @@ redesign, the 2 s closed loop on the 10 kN step and the metrics. Four paths:
 * ``all_fmu``: ``fmu_loop.FMUClosedLoop`` (plant FMU and controller FMU, Python master between them);
 * ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
 
-``evaluations()`` times each (median, min, max of several runs, after one warm-up run that
-builds the kernel and opens the FMU), splits the fast path's time into design, kernel and the
+``evaluations()`` times each on one native thread, as a worker runs it (median, min, max of
+several runs, after one warm-up run that builds the kernel and opens the FMU), splits the fast path's time into design, kernel and the
 rest, and measures the accuracy of the fast path against the reference (largest deviation of
 F_cl, P_usage and E_usage as % of peak, and the metrics side by side). It also measures the
-optimizer's throughput (evaluations per second with 1 and 2 worker processes and a two-worker Dask
-cluster on loopback) and `make fmus` from clean. Run it with ``python -m orchestrator.bench``
-(``--json results/bench.json`` to write the records); `make bench` does that.
+optimizer's throughput (evaluations per second with 1 and 2 worker processes, with OpenBLAS capped
+at one thread per worker and not, and with a two-worker Dask cluster on loopback) and `make fmus`
+from clean; ``soak()`` runs many evaluations in one process and samples its memory. Run it with
+``python -m orchestrator.bench`` (``--json results/bench.json`` to write the records); `make bench`
+does that, and `make soak` runs the 10,000-evaluation soak into results/soak.json.
 """
 
 from __future__ import annotations
@@ -25,11 +27,12 @@ import os
 import platform
 import statistics
 import time
-from dataclasses import asdict
+from dataclasses import asdict, astuple
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
+from threadpoolctl import threadpool_info, threadpool_limits
 
 from . import ACTUATORS, closed_loop, fastloop
 from .control.cascade import design
@@ -123,13 +126,20 @@ def _profile(actuator, p, runs: int) -> dict:
             "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6}
 
 
-def throughput(actuator: str = "EMB", evaluations_per_batch: int = 24, seed: int = 0) -> list[dict]:
-    """Nonlinear-objective evaluations per second with 1 and 2 worker processes and a two-worker
-    Dask cluster on loopback (each back end warmed up with one batch first, then timed on another)."""
+def throughput(actuator: str = "EMB", evaluations_per_batch: int = 48, seed: int = 0) -> list[dict]:
+    """Nonlinear-objective evaluations per second in this process, with 1 and 2 worker processes and
+    with a two-worker Dask cluster on loopback; each back end is warmed up with one batch first, then
+    timed on another.
+
+    Every back end evaluates on one native thread (``threads_per_worker=1``, the default). The
+    process back ends are also timed with OpenBLAS left at a thread per core
+    (``threads_per_worker=None``), which is what they did before that cap: the records say which.
+    ``eval_median_s`` is the median wall time of one evaluation inside its worker, so a worker slowed
+    by the others shows there and per-task overhead shows as the gap to the batch rate."""
     from distributed import LocalCluster
 
     from .objectives import objective
-    from .optimization.parallel import DaskBackend, ProcessBackend, SerialBackend
+    from .optimization.parallel import NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend, SerialBackend
     from .optimize import search_space
 
     space = search_space(actuator)
@@ -138,38 +148,61 @@ def throughput(actuator: str = "EMB", evaluations_per_batch: int = 24, seed: int
     batches = [[(i, space.to_physical(u)) for i, u in enumerate(rng.random((evaluations_per_batch, space.dimension)))]
                for _ in range(2)]
 
-    def rate(backend) -> float:
-        list(backend.run(cost, batches[0]))
-        start = time.perf_counter()
-        results = list(backend.run(cost, batches[1]))
-        return len(results) / (time.perf_counter() - start)
+    def record(backend, label: str, threads: int | None) -> dict:
+        try:
+            list(backend.run(cost, batches[0]))
+            start = time.perf_counter()
+            results = [result for _, result in backend.run(cost, batches[1])]
+            wall = time.perf_counter() - start
+        finally:
+            backend.close()
+        return {"workers": backend.workers, "backend": label, "threads_per_worker": threads,
+                "evals_per_s": len(results) / wall,
+                "eval_median_s": statistics.median(r.wall_s for r in results), "evaluations": len(results)}
 
-    records = []
-    for backend, workers, name in ((SerialBackend(), 1, "processes"), (ProcessBackend(1), 1, "processes"),
-                                   (ProcessBackend(2), 2, "processes")):
-        label = "in-process" if isinstance(backend, SerialBackend) else name
-        records.append({"workers": workers, "backend": label, "evals_per_s": rate(backend)})
-        backend.close()
+    # Uncapped first, with the variables a Dask cluster leaves in the environment cleared.
+    saved = {v: os.environ.pop(v) for v in NATIVE_THREAD_VARIABLES if v in os.environ}
+    try:
+        records = [record(ProcessBackend(n, threads_per_worker=None), "processes", None) for n in (1, 2)]
+    finally:
+        os.environ.update(saved)
+    records.append(record(SerialBackend(), "in-process", 1))
+    records += [record(ProcessBackend(n), "processes", 1) for n in (1, 2)]
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
-        backend = DaskBackend(cluster.scheduler_address)
-        records.append({"workers": 2, "backend": "dask", "evals_per_s": rate(backend)})
-        backend.close()
+        records.append(record(DaskBackend(cluster.scheduler_address), "dask", 1))
     return records
 
 
-def _rss_bytes() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+def throughput_scaling(records: list[dict]) -> dict:
+    """Throughput of 2 workers over 1 worker process, for each setting of threads_per_worker."""
+    def rate(workers, backend, threads):
+        return next(r["evals_per_s"] for r in records
+                    if (r["workers"], r["backend"], r["threads_per_worker"]) == (workers, backend, threads))
+    one = rate(1, "processes", 1)
+    return {"processes_2_over_1": rate(2, "processes", 1) / one, "dask_2_over_1_process": rate(2, "dask", 1) / one,
+            "uncapped_processes_2_over_1": rate(2, "processes", None) / rate(1, "processes", None)}
 
 
-def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0) -> dict:
+SOAK_SAMPLES = 20
+"""Memory is sampled this many times, evenly, over a soak."""
+
+
+def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progress: bool = True) -> dict:
     """``evaluations`` consecutive nonlinear-objective evaluations in this one process, at random
-    points of the search space: resident memory after the first 100 and at the end, FMU instances
-    held by the fast path, and temporary directories of FMU binaries left behind."""
+    points of the search space, as a worker runs them (one native thread).
+
+    Memory (:mod:`orchestrator.memory`: resident size, malloc heap in use, live Python objects) is
+    sampled SOAK_SAMPLES times. Growth is judged over the second half, after warm-up (caches,
+    the kernel build, allocator arenas) has settled: a leak grows linearly through it, allocator
+    noise does not. Also reported: FMU instances held by the fast path and temporary directories
+    of FMU binaries left behind."""
     import tempfile
 
+    from tqdm.auto import tqdm
+
     from .fastloop import loop as fastloop_loop
+    from .memory import MemorySample, sample
     from .objectives import objective
     from .optimization.parallel import evaluate_point
     from .optimize import search_space
@@ -178,13 +211,29 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0) -> dic
     cost = objective("nonlinear", actuator)
     rng = np.random.default_rng(seed)
     temporary = lambda: len(list(Path(tempfile.gettempdir()).glob("bbw-fastloop-*")))  # noqa: E731
-    failed, rss_after_warmup, start = 0, 0, time.perf_counter()
-    for k in range(evaluations):
-        failed += evaluate_point(cost, space.to_physical(rng.random(space.dimension))).status != "ok"
-        if k == 99:
-            rss_after_warmup = _rss_bytes()
+    every = max(1, evaluations // SOAK_SAMPLES)
+    # Preallocated, so that keeping the samples adds no Python objects to what is counted.
+    table = np.zeros((evaluations // every + 1, 4), dtype=np.int64)
+    taken, failed, start = 0, 0, time.perf_counter()
+    with threadpool_limits(limits=1), tqdm(total=evaluations, desc=f"soak {actuator}", unit="eval",
+                                           disable=not progress) as bar:
+        for k in range(1, evaluations + 1):
+            failed += evaluate_point(cost, space.to_physical(rng.random(space.dimension))).status != "ok"
+            bar.update(1)
+            if k % every == 0 or k == evaluations:
+                table[taken] = astuple(sample(k))
+                taken += 1
+    samples = [MemorySample(*(int(v) for v in row)) for row in table[:taken]]
+    half = [s for s in samples if s.after >= evaluations / 2]
+    first, last = half[0], half[-1]
+    done = last.after - first.after
     return {"actuator": actuator, "evaluations": evaluations, "failed": failed,
-            "rss_after_100_MB": rss_after_warmup / 2**20, "rss_end_MB": _rss_bytes() / 2**20,
+            "samples": [asdict(s) for s in samples],
+            "second_half_evaluations": done,
+            "second_half_resident_growth_B": last.resident_B - first.resident_B,
+            "second_half_heap_growth_B": last.heap_in_use_B - first.heap_in_use_B,
+            "second_half_python_object_growth": last.python_objects - first.python_objects,
+            "second_half_heap_growth_B_per_eval": (last.heap_in_use_B - first.heap_in_use_B) / max(done, 1),
             "fmu_instances": len(fastloop_loop._PLANTS), "leftover_temporary_dirs": temporary(),
             "wall_s": time.perf_counter() - start}
 
@@ -240,12 +289,18 @@ def master_loop_profile(actuators=ACTUATORS) -> list[dict]:
 
 
 def machine() -> dict:
-    """Cores, Python and the versions the numbers depend on."""
-    import os
+    """Cores, Python, the versions the numbers depend on and the native thread pools loaded."""
     import control
+    import distributed
     import fmpy
+    import scipy
+    import threadpoolctl
+    pools = [{"api": pool["internal_api"], "library": Path(pool["filepath"]).name, "version": pool.get("version"),
+              "default_threads": pool["num_threads"]} for pool in threadpool_info()]
     return {"cores": os.cpu_count(), "python": platform.python_version(), "numpy": np.__version__,
-            "control": control.__version__, "fmpy": fmpy.__version__, "platform": platform.platform()}
+            "scipy": scipy.__version__, "control": control.__version__, "fmpy": fmpy.__version__,
+            "distributed": distributed.__version__, "threadpoolctl": threadpoolctl.__version__,
+            "native_thread_pools": pools, "platform": platform.platform()}
 
 
 def table(results: dict) -> str:
@@ -262,10 +317,14 @@ def table(results: dict) -> str:
                          f"{q['fmu_share']:9.2f}")
     if "throughput" in results:
         lines.append("")
-        lines.append(f"{'workers':>7} {'backend':12} {'evals/s':>8} {'x 1 process':>11}")
-        one = next(r["evals_per_s"] for r in results["throughput"] if r["backend"] == "processes" and r["workers"] == 1)
+        lines.append(f"{'workers':>7} {'backend':12} {'threads':>7} {'evals/s':>8} {'x 1 process':>11} "
+                     f"{'s per eval in worker':>20}")
+        ones = {r["threads_per_worker"]: r["evals_per_s"] for r in results["throughput"]
+                if r["backend"] == "processes" and r["workers"] == 1}
         for r in results["throughput"]:
-            lines.append(f"{r['workers']:7d} {r['backend']:12} {r['evals_per_s']:8.2f} {r['evals_per_s'] / one:11.2f}")
+            threads = "all" if r["threads_per_worker"] is None else str(r["threads_per_worker"])
+            lines.append(f"{r['workers']:7d} {r['backend']:12} {threads:>7} {r['evals_per_s']:8.2f} "
+                         f"{r['evals_per_s'] / ones[r['threads_per_worker']]:11.2f} {r['eval_median_s']:20.4f}")
     if "fmus_from_clean" in results:
         lines.append(f"\nmake fmus from clean: {results['fmus_from_clean']['wall_s']:.2f} s "
                      f"for {results['fmus_from_clean']['targets']} FMUs")
@@ -289,6 +348,23 @@ def table(results: dict) -> str:
     return "\n".join(lines)
 
 
+def soak_table(result: dict) -> str:
+    """The soak's memory samples and verdict as readable text."""
+    lines = [f"soak: {result['evaluations']} evaluations of {result['actuator']} in one process, "
+             f"{result['failed']} failed, {result['wall_s']:.0f} s",
+             f"{'after':>7} {'resident MB':>12} {'heap in use MB':>15} {'Python objects':>15}"]
+    for s in result["samples"]:
+        lines.append(f"{s['after']:7d} {s['resident_B'] / 2**20:12.2f} {s['heap_in_use_B'] / 2**20:15.3f} "
+                     f"{s['python_objects']:15d}")
+    lines.append(f"second half ({result['second_half_evaluations']} evaluations): resident "
+                 f"{result['second_half_resident_growth_B'] / 2**10:+.0f} KiB, heap "
+                 f"{result['second_half_heap_growth_B'] / 2**10:+.1f} KiB "
+                 f"({result['second_half_heap_growth_B_per_eval']:+.2f} B per evaluation), Python objects "
+                 f"{result['second_half_python_object_growth']:+d}; FMU instances held {result['fmu_instances']}, "
+                 f"temporary directories left {result['leftover_temporary_dirs']}")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> dict:
     """Print the benchmark table and return the records (and write them as JSON with --json)."""
     parser = argparse.ArgumentParser(prog="python -m orchestrator.bench", description=__doc__.split("\n")[0])
@@ -298,18 +374,25 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--json", type=Path, help="write the records (and the machine) to this file")
     parser.add_argument("--soak", type=int, default=0, metavar="N",
                         help="also run N consecutive evaluations in one process and report memory")
+    parser.add_argument("--soak-only", action="store_true", help="run only the soak (with --soak N)")
     args = parser.parse_args(argv)
-    results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
-    results["master_loop_profile"] = master_loop_profile(args.actuators)
-    results["throughput"] = throughput()
-    results["fmus_from_clean"] = fmus_from_clean()
+    if args.soak_only and not args.soak:
+        parser.error("--soak-only needs --soak N (N evaluations, e.g. --soak 10000)")
+    results = {}
+    if not args.soak_only:
+        with threadpool_limits(limits=1):  # one evaluation on one core, as a worker runs it
+            results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
+            results["master_loop_profile"] = master_loop_profile(args.actuators)
+        results["throughput"] = throughput()
+        results["throughput_scaling"] = throughput_scaling(results["throughput"])
+        results["fmus_from_clean"] = fmus_from_clean()
     if args.soak:
         results["soak"] = soak(evaluations=args.soak)
     results["machine"] = machine()
-    print(table(results))
+    if not args.soak_only:
+        print(table(results))
     if args.soak:
-        print("\nsoak: " + ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
-                                      for k, v in results["soak"].items()))
+        print(soak_table(results["soak"]))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(results, indent=2) + "\n")

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from . import ACTUATORS
 from .objectives import NonlinearWeights, TFWeights, objective
+from .optimization.parallel import make_backend
 from .optimization.search import Problem, SearchResult, SearchSettings, optimize
 from .optimization.space import ParameterSpace
 from .parameters import check_values, parameter_set, parameters
@@ -67,22 +68,30 @@ class ActuatorOptimum:
 def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, workers: int = 2,
                       scheduler: str | None = None, tf_weights: TFWeights = TFWeights(),
                       nonlinear_weights: NonlinearWeights = NonlinearWeights(),
-                      progress: bool = True) -> ActuatorOptimum:
-    """TF-based search from the initial set, then the nonlinear search from its result."""
-    space = search_space(actuator)
-    initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
-    tf_problem = Problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
-    tf = optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
-                  workers=workers, scheduler=scheduler, progress=progress)
-    nl_problem = Problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
-    nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
-                         start=tf.params, workers=workers, scheduler=scheduler, progress=progress)
-    sweep = []
-    for share in PARETO_ENERGY_SHARES:
-        weights = NonlinearWeights(energy=share, max_power=0.0, settling_time=1.0 - share, overshoot=0.0)
-        problem = Problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
-        sweep.append(optimize(problem, pareto_log(log_dir, actuator, share), budget.pareto, start=nonlinear.params,
-                              workers=workers, scheduler=scheduler, progress=progress))
+                      progress: bool = True, backend=None) -> ActuatorOptimum:
+    """TF-based search from the initial set, then the nonlinear search from its result, then the
+    Pareto sweep; all on ``backend`` if given, else on one made from ``workers`` and ``scheduler``."""
+    owned = backend is None
+    if owned:
+        backend = make_backend(workers, scheduler)
+    try:
+        space = search_space(actuator)
+        initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
+        tf_problem = Problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
+        tf = optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
+                      backend=backend, progress=progress)
+        nl_problem = Problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
+        nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
+                             start=tf.params, backend=backend, progress=progress)
+        sweep = []
+        for share in PARETO_ENERGY_SHARES:
+            weights = NonlinearWeights(energy=share, max_power=0.0, settling_time=1.0 - share, overshoot=0.0)
+            problem = Problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
+            sweep.append(optimize(problem, pareto_log(log_dir, actuator, share), budget.pareto, start=nonlinear.params,
+                                  backend=backend, progress=progress))
+    finally:
+        if owned:
+            backend.close()
     return ActuatorOptimum(actuator, tf, nonlinear, sweep)
 
 
@@ -109,8 +118,11 @@ def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, w
     log_dir = out_dir / ("optimization_quick" if quick else "optimization")
     log_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    optima = [optimize_actuator(a, log_dir, budget, workers=workers, scheduler=scheduler, progress=progress)
-              for a in actuators]
+    backend = make_backend(workers, scheduler)  # one pool for every search: workers start once
+    try:
+        optima = [optimize_actuator(a, log_dir, budget, progress=progress, backend=backend) for a in actuators]
+    finally:
+        backend.close()
     search_s = time.perf_counter() - start
     summary = write_report(out_dir, optima, log_dir, workers=workers)
     summary.update(search_wall_s=search_s, total_wall_s=time.perf_counter() - start, quick=quick,

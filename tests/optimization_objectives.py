@@ -27,3 +27,14 @@ def bowl_that_kills_its_worker(params):
     if params["x"] < 0.05:
         os._exit(17)
     return shifted_bowl(params)
+
+
+def bowl_reporting_native_threads(params):
+    """The bowl, with the largest thread count of the process's OpenBLAS/OpenMP pools as a metric
+    (numpy loaded, as by every real objective)."""
+    import numpy  # noqa: F401 - loads OpenBLAS
+    from threadpoolctl import threadpool_info
+
+    out = shifted_bowl(params)
+    out["metrics"]["native_threads"] = max(pool["num_threads"] for pool in threadpool_info())
+    return out

@@ -6,13 +6,12 @@ because freed heap pages of the test process are reused before new ones are mapp
 """
 from __future__ import annotations
 
-import ctypes
-
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.memory import heap_bytes_in_use, resident_bytes
 from orchestrator.parameters import parameter_set
 
 CYCLES = 10_000
@@ -66,35 +65,16 @@ def test_reset_applies_new_parameters_like_a_fresh_instance(ehb, tmp_path_factor
         fresh.freeInstance()
 
 
-def _resident_bytes() -> int:
-    with open("/proc/self/statm") as statm:
-        return int(statm.read().split()[1]) * 4096
-
-
-class _MallInfo2(ctypes.Structure):
-    _fields_ = [(name, ctypes.c_size_t) for name in
-                ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks", "fsmblks", "uordblks", "fordblks",
-                 "keepcost")]
-
-
-def _heap_bytes_in_use() -> int:
-    """Bytes allocated with malloc and not freed: small blocks plus mmapped ones."""
-    mallinfo2 = ctypes.CDLL("libc.so.6").mallinfo2
-    mallinfo2.restype = _MallInfo2
-    info = mallinfo2()
-    return info.uordblks + info.hblkhd
-
-
 def test_ten_thousand_reset_cycles_do_not_grow_memory(ehb):
     slave, references = ehb
     values = parameter_set("EHB", "initial")
     for _ in range(WARM_UP_CYCLES):
         slave.reset()
         _run(slave, references, values, 5)
-    rss_before, heap_before = _resident_bytes(), _heap_bytes_in_use()
+    rss_before, heap_before = resident_bytes(), heap_bytes_in_use()
     for k in range(CYCLES):
         slave.reset()
         _run(slave, references, {**values, "K_cal": values["K_cal"] * (1 - 1e-3 * (k % 7))}, 5)
-    rss_growth, heap_growth = _resident_bytes() - rss_before, _heap_bytes_in_use() - heap_before
+    rss_growth, heap_growth = resident_bytes() - rss_before, heap_bytes_in_use() - heap_before
     assert heap_growth <= LARGEST_HEAP_GROWTH, f"malloc heap grew by {heap_growth} bytes over {CYCLES} cycles"
     assert rss_growth <= LARGEST_RSS_GROWTH, f"resident memory grew by {rss_growth} bytes over {CYCLES} cycles"

@@ -112,3 +112,33 @@ def test_a_worker_that_dies_is_replaced_retried_once_then_logged(tmp_path):
     assert died and all(r.params["x"] < 0.05 and r.attempts == 2 for r in died)
     assert all(r.ok for r in records if r.params["x"] >= 0.05)
     assert result.evaluations == len(records)
+
+
+def test_every_back_end_evaluates_on_one_native_thread(monkeypatch):
+    """OpenBLAS starts a thread per core; an evaluation must use one, or two workers fight over the
+    cores. The in-process cap ends with the run."""
+    from distributed import LocalCluster
+    from threadpoolctl import threadpool_info
+
+    from orchestrator.optimization.parallel import (NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend,
+                                                    SerialBackend)
+
+    def native_threads(backend) -> set[int]:
+        jobs = [(k, {"x": 0.1 * k, "y": 1e-3}) for k in range(4)]
+        try:
+            return {r.metrics["native_threads"] for _, r in backend.run(objectives.bowl_reporting_native_threads, jobs)}
+        finally:
+            backend.close()
+
+    before = max(pool["num_threads"] for pool in threadpool_info())
+    assert native_threads(SerialBackend()) == {1}
+    assert max(pool["num_threads"] for pool in threadpool_info()) == before
+    assert native_threads(ProcessBackend(2)) == {1}
+    if os.cpu_count() > 1:  # the control: uncapped, OpenBLAS starts a thread per core
+        for variable in NATIVE_THREAD_VARIABLES:  # an earlier LocalCluster may have set them
+            monkeypatch.delenv(variable, raising=False)
+        assert native_threads(ProcessBackend(1, threads_per_worker=None)) == {os.cpu_count()}
+    # Last: Dask's LocalCluster leaves OPENBLAS_NUM_THREADS=1 in this process's environment.
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        assert native_threads(DaskBackend(cluster.scheduler_address)) == {1}

@@ -5,18 +5,28 @@ evaluation (exception, NaN cost) comes back as a failed result with its reason. 
 that dies outright (segfault, killed) is handled here: the process back end replaces the pool
 and retries the evaluation once on its own, the Dask back end lets the scheduler retry it once;
 after that it is logged as failed and the run goes on.
+
+One evaluation uses one core. numpy and scipy load OpenBLAS, which by default starts a thread per
+core; the controller design's small matrix products then keep both cores of this machine busy
+(measured: 1.99 s of CPU per second of wall time, one process alone) for about 8 % more speed, and
+two such workers fight over the cores. So every back end caps OpenBLAS (and any OpenMP runtime) at
+one thread (``threads_per_worker``): in-process while a run lasts, in a worker process for its
+lifetime. Parallelism comes from the workers, one per core.
 """
 
 from __future__ import annotations
 
 import math
 import multiprocessing
+import os
 import time
 import traceback
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Mapping
+
+from threadpoolctl import threadpool_limits
 
 Objective = Callable[[Mapping[str, float]], Mapping[str, Any]]
 """params -> {'cost': float, 'terms': {...}, 'metrics': {...}}; may raise."""
@@ -53,40 +63,78 @@ def evaluate_point(objective: Objective, params: Mapping[str, float]) -> PointRe
         return PointResult(math.nan, "failed", reason, {}, {}, time.perf_counter() - start)
 
 
+_THREAD_LIMIT = None
+"""This process's lasting cap on its native thread pools (kept alive so the cap stays)."""
+
+
+NATIVE_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+"""Read by OpenBLAS, OpenMP runtimes and MKL when they are loaded."""
+
+
+def limit_native_threads(threads: int | None = 1) -> None:
+    """Cap the OpenBLAS/OpenMP thread pools of this process at ``threads`` for the rest of its life
+    (worker processes call it once at start; ``None`` leaves the pools as they are). Pools already
+    loaded are capped through threadpoolctl; libraries loaded later read the environment."""
+    global _THREAD_LIMIT
+    if threads is None or _THREAD_LIMIT is not None:
+        return
+    for variable in NATIVE_THREAD_VARIABLES:
+        os.environ[variable] = str(threads)
+    _THREAD_LIMIT = threadpool_limits(limits=threads)
+
+
+def evaluate_point_on_dask(objective: Objective, params: Mapping[str, float]) -> PointResult:
+    """:func:`evaluate_point` on a Dask worker, whose pools are capped at one thread on first use
+    (Dask's nanny sets OPENBLAS_NUM_THREADS=1 by default; this holds for workers started otherwise)."""
+    limit_native_threads(1)
+    return evaluate_point(objective, params)
+
+
 def _died(reason: str, attempts: int) -> PointResult:
     return PointResult(math.nan, "failed", reason, {}, {}, 0.0, attempts)
 
 
 class SerialBackend:
-    """Evaluate in this process, one point at a time."""
+    """Evaluate in this process, one point at a time, with its native thread pools capped at
+    ``threads_per_worker`` while a run lasts (``None``: as they are)."""
 
     name = "serial"
     workers = 1
 
+    def __init__(self, threads_per_worker: int | None = 1):
+        self.threads_per_worker = threads_per_worker
+
     def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
-        for tag, params in jobs:
-            yield tag, evaluate_point(objective, params)
+        with threadpool_limits(limits=self.threads_per_worker):
+            for tag, params in jobs:
+                yield tag, evaluate_point(objective, params)
 
     def close(self) -> None:
         pass
 
 
 class ProcessBackend:
-    """A pool of worker processes on this machine (spawned, so each starts clean)."""
+    """A pool of worker processes on this machine (spawned, so each starts clean), each with its
+    native thread pools capped at ``threads_per_worker`` (``None``: as the libraries start them)."""
 
     name = "processes"
 
-    def __init__(self, workers: int):
+    def __init__(self, workers: int, threads_per_worker: int | None = 1):
         if workers < 1:
             raise ValueError(f"workers must be at least 1, got {workers}")
         self.workers = workers
+        self.threads_per_worker = threads_per_worker
         self._context = multiprocessing.get_context("spawn")
         self._pool: ProcessPoolExecutor | None = None
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=self._context)
+            self._pool = self._new_pool(self.workers)
         return self._pool
+
+    def _new_pool(self, workers: int) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(workers, mp_context=self._context, initializer=limit_native_threads,
+                                   initargs=(self.threads_per_worker,))
 
     def _reset_pool(self) -> None:
         if self._pool is not None:
@@ -118,7 +166,7 @@ class ProcessBackend:
 
     def _retry_alone(self, objective: Objective, params: Mapping[str, float]) -> PointResult:
         """Second attempt in a fresh single-worker pool, so one bad point cannot take others down."""
-        with ProcessPoolExecutor(1, mp_context=self._context) as pool:
+        with self._new_pool(1) as pool:
             try:
                 result = pool.submit(evaluate_point, objective, params).result()
             except BrokenProcessPool:
@@ -153,7 +201,7 @@ class DaskBackend:
         for tag, params in jobs:
             # pure=False: two identical points are still two evaluations; retries=1: a worker
             # that dies mid-evaluation gets its task re-run once elsewhere.
-            future = self._client.submit(evaluate_point, objective, dict(params), pure=False, retries=1)
+            future = self._client.submit(evaluate_point_on_dask, objective, dict(params), pure=False, retries=1)
             futures[future] = tag
         for future in as_completed(futures):
             tag = futures[future]

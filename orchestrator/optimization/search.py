@@ -114,16 +114,20 @@ class Evaluator:
 
 def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = SearchSettings(), *,
              start: Mapping[str, float] | None = None, workers: int = 1, scheduler: str | None = None,
-             progress: bool = True) -> SearchResult:
+             backend=None, progress: bool = True) -> SearchResult:
     """Minimize ``problem`` from a fresh start or resuming ``log_path``.
 
     ``start`` (parameter values) joins the initial population, so the search never ends worse
     than it. ``workers`` > 1 evaluates in that many local processes; ``scheduler`` (a Dask address)
-    uses a Dask cluster instead. The same seed and settings give the same result whatever the back end.
+    uses a Dask cluster instead; ``backend`` (from :func:`make_backend`) reuses one the caller owns
+    and closes, so a sequence of searches starts its worker processes once. The same seed and
+    settings give the same result whatever the back end.
     """
     began = time.perf_counter()
     log = EvaluationLog(log_path)
-    backend = make_backend(workers, scheduler)
+    owned = backend is None
+    if owned:
+        backend = make_backend(workers, scheduler)
     d = problem.space.dimension
     total = settings.popsize * d * (settings.maxiter + 1) + settings.polish_evaluations
     bar = tqdm(total=total, desc=problem.name, unit="eval", disable=not progress, leave=False)
@@ -139,7 +143,8 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
                      options={"maxfev": settings.polish_evaluations, "xtol": 1e-4, "ftol": 1e-6})
     finally:
         bar.close()
-        backend.close()
+        if owned:
+            backend.close()
     asked = [r for r in evaluator.asked.values() if r is not None]
     ok = [r for r in asked if r.ok]
     if not ok:
