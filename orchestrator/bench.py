@@ -196,7 +196,7 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
     sampled SOAK_SAMPLES times. Growth is judged over the second half, after warm-up (caches,
     the kernel build, allocator arenas) has settled: a leak grows linearly through it, allocator
     noise does not. Also reported: FMU instances held by the fast path and temporary directories
-    of FMU binaries left behind."""
+    of FMU binaries left behind by the soak."""
     import tempfile
 
     from tqdm.auto import tqdm
@@ -215,6 +215,7 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
     # Preallocated, so that keeping the samples adds no Python objects to what is counted.
     table = np.zeros((evaluations // every + 1, 4), dtype=np.int64)
     taken, failed, start = 0, 0, time.perf_counter()
+    temporary_before, instances_before = temporary(), len(fastloop_loop._PLANTS)
     with threadpool_limits(limits=1), tqdm(total=evaluations, desc=f"soak {actuator}", unit="eval",
                                            disable=not progress) as bar:
         for k in range(1, evaluations + 1):
@@ -234,7 +235,9 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
             "second_half_heap_growth_B": last.heap_in_use_B - first.heap_in_use_B,
             "second_half_python_object_growth": last.python_objects - first.python_objects,
             "second_half_heap_growth_B_per_eval": (last.heap_in_use_B - first.heap_in_use_B) / max(done, 1),
-            "fmu_instances": len(fastloop_loop._PLANTS), "leftover_temporary_dirs": temporary(),
+            "fmu_instances": len(fastloop_loop._PLANTS),
+            "fmu_instances_opened": len(fastloop_loop._PLANTS) - instances_before,
+            "leftover_temporary_dirs": temporary() - temporary_before,
             "wall_s": time.perf_counter() - start}
 
 
@@ -360,7 +363,7 @@ def soak_table(result: dict) -> str:
                  f"{result['second_half_resident_growth_B'] / 2**10:+.0f} KiB, heap "
                  f"{result['second_half_heap_growth_B'] / 2**10:+.1f} KiB "
                  f"({result['second_half_heap_growth_B_per_eval']:+.2f} B per evaluation), Python objects "
-                 f"{result['second_half_python_object_growth']:+d}; FMU instances held {result['fmu_instances']}, "
+                 f"{result['second_half_python_object_growth']:+d}; FMU instances opened {result['fmu_instances_opened']}, "
                  f"temporary directories left {result['leftover_temporary_dirs']}")
     return "\n".join(lines)
 

@@ -21,6 +21,7 @@ from . import ACTUATORS
 from . import fastloop
 from .closed_loop import ClosedLoopFailure, ClosedLoopRun
 from .metrics import metrics
+from .optimization.parallel import limit_native_threads
 from .paper import paper_energy
 from .parameters import PARAMETER_SETS, parameter_set
 from .scenarios import SCENARIOS
@@ -58,10 +59,11 @@ def run_case(case: Case) -> CaseResult:
 
 
 def run_cases(cases: list[Case], workers: int = 2) -> list[CaseResult]:
-    """Run ``cases`` in ``workers`` processes (1: in this process), in order."""
+    """Run ``cases`` in ``workers`` processes (1: in this process), in order, each worker on one
+    native thread (see :mod:`orchestrator.optimization.parallel`)."""
     if workers == 1:
         return [run_case(c) for c in cases]
-    with ProcessPoolExecutor(workers) as pool:
+    with ProcessPoolExecutor(workers, initializer=limit_native_threads, initargs=(1,)) as pool:
         return list(pool.map(run_case, cases))
 
 
