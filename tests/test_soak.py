@@ -1,6 +1,6 @@
 """Consecutive nonlinear evaluations in one process hold their memory level (the short form of
 `make soak`, which runs 10,000): no growth of live Python objects or of the malloc heap once warm,
-at most one FMU instance opened (none if this process already holds the EMB's), no temporary
+at most one FMU instance opened (none if this process already holds the EHB's), no temporary
 directories left."""
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ LARGEST_OBJECT_GROWTH = 20
 
 
 def test_evaluations_in_one_process_do_not_grow_memory_or_leak_instances():
-    result = soak("EMB", evaluations=EVALUATIONS, progress=False)
+    result = soak("EHB", evaluations=EVALUATIONS, progress=False)
     assert result["second_half_python_object_growth"] <= LARGEST_OBJECT_GROWTH, result["samples"]
     assert result["second_half_heap_growth_B"] <= LARGEST_HEAP_GROWTH_B, result["samples"]
     assert result["fmu_instances_opened"] <= 1
