@@ -126,16 +126,18 @@ def _profile(actuator, p, runs: int) -> dict:
             "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6}
 
 
-def throughput(actuator: str = "EMB", evaluations_per_batch: int = 48, seed: int = 0) -> list[dict]:
-    """Nonlinear-objective evaluations per second in this process, with 1 and 2 worker processes and
-    with a two-worker Dask cluster on loopback; each back end is warmed up with one batch first, then
-    timed on another.
+def throughput(actuator: str = "EMB", evaluations_per_batch: int = 48, seed: int = 0) -> dict[str, list[dict]]:
+    """Nonlinear-objective evaluations per second of the optimizer's back ends; each is warmed up
+    with one batch first, then timed on another.
 
-    Every back end evaluates on one native thread (``threads_per_worker=1``, the default). The
-    process back ends are also timed with OpenBLAS left at a thread per core
-    (``threads_per_worker=None``), which is what they did before that cap: the records say which.
+    ``throughput``: 1 and 2 worker processes and a two-worker Dask cluster on loopback, as the
+    optimizer runs them (one native thread per worker, ``threads_per_worker=1``).
+    ``throughput_comparisons``: in this process, and 1 and 2 worker processes with OpenBLAS left at
+    a thread per core (``threads_per_worker=None``, what they did before the cap).
     ``eval_median_s`` is the median wall time of one evaluation inside its worker, so a worker slowed
-    by the others shows there and per-task overhead shows as the gap to the batch rate."""
+    by the others shows there and per-task overhead shows as the gap to the batch rate;
+    ``this_process_cpu_s_per_eval`` is what the submitting process (and a LocalCluster's scheduler,
+    which runs in it) spent per evaluation, taken from the cores the workers compute on."""
     from distributed import LocalCluster
 
     from .objectives import objective
@@ -151,31 +153,34 @@ def throughput(actuator: str = "EMB", evaluations_per_batch: int = 48, seed: int
     def record(backend, label: str, threads: int | None) -> dict:
         try:
             list(backend.run(cost, batches[0]))
-            start = time.perf_counter()
+            start, cpu_start = time.perf_counter(), time.process_time()
             results = [result for _, result in backend.run(cost, batches[1])]
-            wall = time.perf_counter() - start
+            wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         finally:
             backend.close()
         return {"workers": backend.workers, "backend": label, "threads_per_worker": threads,
                 "evals_per_s": len(results) / wall,
-                "eval_median_s": statistics.median(r.wall_s for r in results), "evaluations": len(results)}
+                "eval_median_s": statistics.median(r.wall_s for r in results), "evaluations": len(results),
+                "this_process_cpu_s_per_eval": cpu / len(results)}
 
     # Uncapped first, with the variables a Dask cluster leaves in the environment cleared.
     saved = {v: os.environ.pop(v) for v in NATIVE_THREAD_VARIABLES if v in os.environ}
     try:
-        records = [record(ProcessBackend(n, threads_per_worker=None), "processes", None) for n in (1, 2)]
+        comparisons = [record(ProcessBackend(n, threads_per_worker=None), "processes", None) for n in (1, 2)]
     finally:
         os.environ.update(saved)
-    records.append(record(SerialBackend(), "in-process", 1))
-    records += [record(ProcessBackend(n), "processes", 1) for n in (1, 2)]
+    comparisons.insert(0, record(SerialBackend(), "in-process", 1))
+    records = [record(ProcessBackend(n), "processes", 1) for n in (1, 2)]
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
         records.append(record(DaskBackend(cluster.scheduler_address), "dask", 1))
-    return records
+    return {"throughput": records, "throughput_comparisons": comparisons}
 
 
-def throughput_scaling(records: list[dict]) -> dict:
-    """Throughput of 2 workers over 1 worker process, for each setting of threads_per_worker."""
+def throughput_scaling(measured: dict[str, list[dict]]) -> dict:
+    """Throughput of 2 workers over 1 worker process, with and without the one-thread cap."""
+    records = measured["throughput"] + measured["throughput_comparisons"]
+
     def rate(workers, backend, threads):
         return next(r["evals_per_s"] for r in records
                     if (r["workers"], r["backend"], r["threads_per_worker"]) == (workers, backend, threads))
@@ -321,13 +326,20 @@ def table(results: dict) -> str:
     if "throughput" in results:
         lines.append("")
         lines.append(f"{'workers':>7} {'backend':12} {'threads':>7} {'evals/s':>8} {'x 1 process':>11} "
-                     f"{'s per eval in worker':>20}")
-        ones = {r["threads_per_worker"]: r["evals_per_s"] for r in results["throughput"]
+                     f"{'s per eval in worker':>20} {'master CPU s/eval':>17}")
+        measured = results["throughput"] + results.get("throughput_comparisons", [])
+        ones = {r["threads_per_worker"]: r["evals_per_s"] for r in measured
                 if r["backend"] == "processes" and r["workers"] == 1}
-        for r in results["throughput"]:
+        for r in measured:
             threads = "all" if r["threads_per_worker"] is None else str(r["threads_per_worker"])
             lines.append(f"{r['workers']:7d} {r['backend']:12} {threads:>7} {r['evals_per_s']:8.2f} "
-                         f"{r['evals_per_s'] / ones[r['threads_per_worker']]:11.2f} {r['eval_median_s']:20.4f}")
+                         f"{r['evals_per_s'] / ones[r['threads_per_worker']]:11.2f} {r['eval_median_s']:20.4f} "
+                         f"{r['this_process_cpu_s_per_eval']:17.4f}")
+        if "throughput_scaling" in results:
+            q = results["throughput_scaling"]
+            lines.append(f"2 workers over 1 process: processes {q['processes_2_over_1']:.2f}, dask "
+                         f"{q['dask_2_over_1_process']:.2f}; without the one-thread cap "
+                         f"{q['uncapped_processes_2_over_1']:.2f}")
     if "fmus_from_clean" in results:
         lines.append(f"\nmake fmus from clean: {results['fmus_from_clean']['wall_s']:.2f} s "
                      f"for {results['fmus_from_clean']['targets']} FMUs")
@@ -386,8 +398,8 @@ def main(argv: list[str] | None = None) -> dict:
         with threadpool_limits(limits=1):  # one evaluation on one core, as a worker runs it
             results = evaluations(args.actuators, args.fast_runs, args.reference_runs)
             results["master_loop_profile"] = master_loop_profile(args.actuators)
-        results["throughput"] = throughput()
-        results["throughput_scaling"] = throughput_scaling(results["throughput"])
+        results.update(throughput())
+        results["throughput_scaling"] = throughput_scaling(results)
         results["fmus_from_clean"] = fmus_from_clean()
     if args.soak:
         results["soak"] = soak(evaluations=args.soak)
