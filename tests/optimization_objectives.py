@@ -38,3 +38,12 @@ def bowl_reporting_native_threads(params):
     out = shifted_bowl(params)
     out["metrics"]["native_threads"] = max(pool["num_threads"] for pool in threadpool_info())
     return out
+
+
+def bowl_that_warns(params):
+    """The bowl, with a numpy warning on every call (log of zero) that must go into the log record."""
+    import numpy as np
+
+    with np.errstate(divide="warn"):
+        np.log(np.zeros(1))
+    return shifted_bowl(params)

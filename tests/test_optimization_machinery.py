@@ -142,3 +142,13 @@ def test_every_back_end_evaluates_on_one_native_thread(monkeypatch):
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
         assert native_threads(DaskBackend(cluster.scheduler_address)) == {1}
+
+
+def test_warnings_of_an_evaluation_go_into_its_record_not_onto_the_console(tmp_path, capfd):
+    settings = SearchSettings(seed=3, maxiter=1, popsize=3, polish_evaluations=0)
+    optimize(bowl(objectives.bowl_that_warns), tmp_path / "log.jsonl", settings, workers=2, progress=False)
+    records = list(EvaluationLog(tmp_path / "log.jsonl"))
+    assert records and all(r.ok for r in records)
+    expected = "RuntimeWarning: divide by zero encountered in log (at optimization_objectives.py:"
+    assert all(len(r.warnings) == 1 and r.warnings[0].startswith(expected) for r in records), records[0].warnings
+    assert "divide by zero" not in capfd.readouterr().err

@@ -42,6 +42,8 @@ class Evaluation:
     metrics: dict[str, float] = field(default_factory=dict)
     wall_s: float = 0.0
     attempts: int = 1
+    warnings: list[str] = field(default_factory=list)
+    """Distinct warnings raised while evaluating (numpy, scipy)."""
 
     @property
     def ok(self) -> bool:

@@ -21,9 +21,11 @@ import multiprocessing
 import os
 import time
 import traceback
+import warnings
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
 from threadpoolctl import threadpool_limits
@@ -43,24 +45,39 @@ class PointResult:
     metrics: dict
     wall_s: float
     attempts: int = 1
+    warnings: list[str] = field(default_factory=list)
+    """Distinct warnings the evaluation raised (numpy, scipy), kept with it instead of on the console."""
+
+
+def _warning_text(caught: warnings.WarningMessage) -> str:
+    return f"{caught.category.__name__}: {caught.message} (at {Path(caught.filename).name}:{caught.lineno})"
 
 
 def evaluate_point(objective: Objective, params: Mapping[str, float]) -> PointResult:
-    """Run the objective once, turning every failure into a result with a reason."""
+    """Run the objective once, turning every failure into a result with a reason, and every
+    warning into a line of the result."""
     start = time.perf_counter()
-    try:
-        out = objective(params)
-        cost = float(out["cost"])
-        if not math.isfinite(cost):
-            raise ValueError(f"cost is {cost}")
-        return PointResult(cost, "ok", "", dict(out.get("terms", {})), dict(out.get("metrics", {})),
-                           time.perf_counter() - start)
-    except Exception as err:  # noqa: BLE001 - every failure of one evaluation is data, not a crash
-        reason = f"{type(err).__name__}: {err}".strip()
-        tail = traceback.extract_tb(err.__traceback__)[-1:]
-        if tail:
-            reason += f" (at {tail[0].filename.rsplit('/', 1)[-1]}:{tail[0].lineno})"
-        return PointResult(math.nan, "failed", reason, {}, {}, time.perf_counter() - start)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            out = objective(params)
+            cost = float(out["cost"])
+            if not math.isfinite(cost):
+                raise ValueError(f"cost is {cost}")
+            result = PointResult(cost, "ok", "", dict(out.get("terms", {})), dict(out.get("metrics", {})),
+                                 time.perf_counter() - start)
+        except Exception as err:  # noqa: BLE001 - every failure of one evaluation is data, not a crash
+            reason = f"{type(err).__name__}: {err}".strip()
+            tail = traceback.extract_tb(err.__traceback__)[-1:]
+            if tail:
+                reason += f" (at {tail[0].filename.rsplit('/', 1)[-1]}:{tail[0].lineno})"
+            result = PointResult(math.nan, "failed", reason, {}, {}, time.perf_counter() - start)
+    result.warnings = list(dict.fromkeys(_warning_text(w) for w in caught))
+    return result
+
+
+def _died(reason: str, attempts: int) -> PointResult:
+    return PointResult(math.nan, "failed", reason, {}, {}, 0.0, attempts)
 
 
 _THREAD_LIMIT = None
@@ -88,10 +105,6 @@ def evaluate_point_on_dask(objective: Objective, params: Mapping[str, float]) ->
     (Dask's nanny sets OPENBLAS_NUM_THREADS=1 by default; this holds for workers started otherwise)."""
     limit_native_threads(1)
     return evaluate_point(objective, params)
-
-
-def _died(reason: str, attempts: int) -> PointResult:
-    return PointResult(math.nan, "failed", reason, {}, {}, 0.0, attempts)
 
 
 class SerialBackend:

@@ -58,6 +58,8 @@ class SearchResult:
     failed: int
     wall_s: float
     settings: dict = field(default_factory=dict)
+    warned: int = 0
+    """Evaluations that raised warnings (each record in the log lists them)."""
 
 
 class Evaluator:
@@ -84,7 +86,8 @@ class Evaluator:
                 params=self.problem.space.to_physical(u),
                 cost=result.cost if result.status == "ok" else INFEASIBLE_COST,
                 status=result.status, reason=result.reason, terms=result.terms,
-                metrics=result.metrics, wall_s=result.wall_s, attempts=result.attempts)
+                metrics=result.metrics, wall_s=result.wall_s, attempts=result.attempts,
+                warnings=result.warnings)
             self.log.append(record)
             self.new += 1
             self._tick(record)
@@ -152,4 +155,5 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
         raise RuntimeError(f"{problem.name}: every one of {len(asked)} evaluations failed, e.g. {reasons}")
     best = min(ok, key=lambda r: (r.cost, r.key))
     return SearchResult(problem.name, dict(best.params), best.cost, best, len(asked), evaluator.new,
-                        sum(not r.ok for r in asked), time.perf_counter() - began, asdict(settings))
+                        sum(not r.ok for r in asked), time.perf_counter() - began, asdict(settings),
+                        warned=sum(bool(r.warnings) for r in asked))
