@@ -407,9 +407,22 @@ def table(results: dict) -> str:
     return "\n".join(lines)
 
 
+def soak_in_worker(**settings) -> dict:
+    """:func:`soak` in a worker process started as the optimizer's process back end starts them
+    (spawned, native threads capped at one)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    from .optimization.parallel import limit_native_threads
+
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"), initializer=limit_native_threads,
+                             initargs=(1,)) as pool:
+        return pool.submit(soak, **settings).result()
+
+
 def soak_table(result: dict) -> str:
     """The soak's memory samples and verdict as readable text."""
-    lines = [f"soak: {result['evaluations']} evaluations of {result['actuator']} in one process, "
+    lines = [f"soak: {result['evaluations']} evaluations of {result['actuator']} in one worker process, "
              f"{result['failed']} failed, {result['wall_s']:.0f} s",
              f"{'after':>7} {'resident MB':>12} {'heap in use MB':>15} {'Python objects':>15}"]
     for s in result["samples"]:
@@ -446,7 +459,7 @@ def main(argv: list[str] | None = None) -> dict:
         results["throughput_scaling"] = throughput_scaling(results)
         results["fmus_from_clean"] = fmus_from_clean()
     if args.soak:
-        results["soak"] = soak(evaluations=args.soak)
+        results["soak"] = soak_in_worker(evaluations=args.soak)
     results["machine"] = machine()
     if not args.soak_only:
         print(table(results))
