@@ -5,7 +5,7 @@ directories left."""
 
 from __future__ import annotations
 
-from orchestrator.bench import soak
+from orchestrator.bench import soak, soak_table
 
 EVALUATIONS = 400
 # Over the second half (200 evaluations, after 200 of warm-up). Measured here: +0 objects and a few
@@ -22,3 +22,4 @@ def test_evaluations_in_one_process_do_not_grow_memory_or_leak_instances():
     assert result["fmu_instances_opened"] <= 1
     assert result["leftover_temporary_dirs"] == 0
     assert result["failed"] < EVALUATIONS / 2, "most random points of the search space must evaluate"
+    assert f"{EVALUATIONS} evaluations of EHB" in soak_table(result)
