@@ -1,4 +1,5 @@
-"""Compile the closed-loop kernel (``c/*.c``) with gcc into ``build/fastloop/`` on first use.
+"""Compile the closed-loop kernel (``c/*.c``, with the FMU runtime's ``dense_lu.c``) with gcc into
+``build/fastloop/`` on first use.
 
 The library's name carries a hash of the sources and the compiler command, so an edited source
 is rebuilt on the next run and a stale library is never loaded; it is written beside its final
@@ -21,6 +22,9 @@ import fmpy
 SOURCE_DIR = Path(__file__).resolve().parent / "c"
 SOURCES = ("fmu_me.c", "sdirk.c", "loop.c")
 HEADERS = ("kernel.h", "fmu_me.h", "sdirk.h")
+RUNTIME_DIR = Path(__file__).resolve().parent.parent / "fmubuild" / "runtime"
+SHARED = ("dense_lu.c", "dense_lu.h")
+"""Taken from the FMU runtime (RUNTIME_DIR), so the kernel and the FMUs share one LU routine."""
 BUILD_DIR = Path(__file__).resolve().parent.parent.parent / "build" / "fastloop"
 """Where the kernel is built (git-ignored)."""
 FMI_HEADERS_DIR = Path(fmpy.__file__).parent / "c-code"
@@ -34,15 +38,16 @@ class KernelBuildError(RuntimeError):
 
 def command(output: Path) -> list[str]:
     """The gcc command that builds the kernel into ``output``."""
-    return ["gcc", *FLAGS, f"-I{FMI_HEADERS_DIR}", "-o", str(output),
-            *(str(SOURCE_DIR / name) for name in SOURCES), "-ldl", "-lm"]
+    return ["gcc", *FLAGS, f"-I{FMI_HEADERS_DIR}", f"-I{RUNTIME_DIR}", "-o", str(output),
+            *(str(SOURCE_DIR / name) for name in SOURCES),
+            *(str(RUNTIME_DIR / name) for name in SHARED if name.endswith(".c")), "-ldl", "-lm"]
 
 
 def kernel_library(build_dir: Path = BUILD_DIR) -> Path:
     """Path of the compiled kernel, building it if this version of the sources has none yet."""
     digest = hashlib.sha256(" ".join(command(Path("out"))).encode())
-    for name in (*SOURCES, *HEADERS):
-        digest.update((SOURCE_DIR / name).read_bytes())
+    for path in (*(SOURCE_DIR / name for name in (*SOURCES, *HEADERS)), *(RUNTIME_DIR / name for name in SHARED)):
+        digest.update(path.read_bytes())
     library = Path(build_dir) / f"libbbwloop-{digest.hexdigest()[:16]}.so"
     if library.is_file():
         return library

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "dense_lu.h"
 #include "sdirk.h"
 
 #define GAMMA 0.43586652150845899942
@@ -55,8 +56,8 @@ static int jacobian(sdirk *s, double t, const double *x)
     return 0;
 }
 
-/* LU with partial pivoting of I - h gamma J (stiff.py inverts it; the solve is the same). */
-static void factor(sdirk *s, double h)
+/* LU with partial pivoting of I - h gamma J (stiff.py inverts it; the solve is the same); 0 if regular. */
+static int factor(sdirk *s, double h)
 {
     int n = s->n;
     double *a = s->LU;
@@ -66,53 +67,9 @@ static void factor(sdirk *s, double h)
     for (int i = 0; i < n; i++) {
         a[i * n + i] += 1.0;
     }
-    for (int k = 0; k < n; k++) {
-        int p = k;
-        for (int i = k + 1; i < n; i++) {
-            if (fabs(a[i * n + k]) > fabs(a[p * n + k])) {
-                p = i;
-            }
-        }
-        s->pivot[k] = p;
-        if (p != k) {
-            for (int j = 0; j < n; j++) {
-                double tmp = a[k * n + j];
-                a[k * n + j] = a[p * n + j];
-                a[p * n + j] = tmp;
-            }
-        }
-        for (int i = k + 1; i < n; i++) {
-            a[i * n + k] /= a[k * n + k];
-            for (int j = k + 1; j < n; j++) {
-                a[i * n + j] -= a[i * n + k] * a[k * n + j];
-            }
-        }
-    }
+    s->have_lu = dense_lu_factor(a, (size_t)n, s->pivot) == 0;
     s->lu_h = h;
-    s->have_lu = 1;
-}
-
-static void solve(const sdirk *s, double *b)
-{
-    int n = s->n;
-    const double *a = s->LU;
-    for (int k = 0; k < n; k++) {
-        int p = s->pivot[k];
-        if (p != k) {
-            double tmp = b[k];
-            b[k] = b[p];
-            b[p] = tmp;
-        }
-        for (int i = k + 1; i < n; i++) {
-            b[i] -= a[i * n + k] * b[k];
-        }
-    }
-    for (int i = n - 1; i >= 0; i--) {
-        for (int j = i + 1; j < n; j++) {
-            b[i] -= a[i * n + j] * b[j];
-        }
-        b[i] /= a[i * n + i];
-    }
+    return !s->have_lu;
 }
 
 /* Simplified Newton for k = f(t, base + h gamma k), starting from k. */
@@ -131,7 +88,7 @@ static int stage(sdirk *s, double t, const double *base, double h, double *k)
         for (int i = 0; i < n; i++) {
             fk[i] = k[i] - fk[i];
         }
-        solve(s, fk);
+        dense_lu_solve(s->LU, (size_t)n, s->pivot, fk);
         for (int i = 0; i < n; i++) {
             k[i] -= fk[i];
             double e = fabs(fk[i]) * h / s->scale[i];
@@ -190,10 +147,9 @@ static int step(sdirk *s, double t, const double *x, double h, double *x1)
                 return BBW_FMU_ERROR;
             }
         }
-        if (!s->have_lu || h != s->lu_h) {
-            factor(s, h);
-        }
-        int r = attempt(s, t, x, h, x1);
+        /* A singular iteration matrix fails the step as a diverged Newton would. */
+        int singular = (!s->have_lu || h != s->lu_h) && factor(s, h);
+        int r = singular ? DIVERGED : attempt(s, t, x, h, x1);
         if (r == CONVERGED) {
             return 0;
         }

@@ -2,6 +2,8 @@
 #ifndef BBW_SDIRK_H
 #define BBW_SDIRK_H
 
+#include <stddef.h>
+
 #include "fmu_me.h"
 
 #define SMALLEST_STEP 1e-9      /* [s]: a step this short that still fails is an integration failure */
@@ -16,7 +18,7 @@ typedef struct {
     double lu_h;                /* step the factorization is for [s] */
     double J[BBW_MAX_STATES * BBW_MAX_STATES];
     double LU[BBW_MAX_STATES * BBW_MAX_STATES];
-    int pivot[BBW_MAX_STATES];
+    size_t pivot[BBW_MAX_STATES];
     long jacobian_evaluations;
     long state_events;
 } sdirk;

@@ -5,64 +5,12 @@
  * increases the residual norm is halved up to MAX_HALVINGS times.
  */
 #include <math.h>
+#include "dense_lu.h"
 #include "model.h"
 
 #define MAX_ITERATIONS 50
 #define MAX_HALVINGS 10
 #define RELATIVE_TOLERANCE 1e-12
-
-/* LU factorization with partial pivoting of the n x n row-major a, in place; 0 if regular. */
-static int lu_factor(double *a, size_t n, size_t *pivot)
-{
-    for (size_t k = 0; k < n; k++) {
-        size_t p = k;
-        for (size_t i = k + 1; i < n; i++) {
-            if (fabs(a[i * n + k]) > fabs(a[p * n + k])) {
-                p = i;
-            }
-        }
-        pivot[k] = p;
-        if (a[p * n + k] == 0.0) {
-            return 1;
-        }
-        if (p != k) {
-            for (size_t j = 0; j < n; j++) {
-                double t = a[k * n + j];
-                a[k * n + j] = a[p * n + j];
-                a[p * n + j] = t;
-            }
-        }
-        for (size_t i = k + 1; i < n; i++) {
-            double f = a[i * n + k] / a[k * n + k];
-            a[i * n + k] = f;
-            for (size_t j = k + 1; j < n; j++) {
-                a[i * n + j] -= f * a[k * n + j];
-            }
-        }
-    }
-    return 0;
-}
-
-/* Solve with the factors of lu_factor; b is overwritten with the solution. */
-static void lu_solve(const double *lu, size_t n, const size_t *pivot, double *b)
-{
-    for (size_t k = 0; k < n; k++) {
-        if (pivot[k] != k) {
-            double t = b[k];
-            b[k] = b[pivot[k]];
-            b[pivot[k]] = t;
-        }
-        for (size_t i = k + 1; i < n; i++) {
-            b[i] -= lu[i * n + k] * b[k];
-        }
-    }
-    for (size_t k = n; k-- > 0;) {
-        for (size_t j = k + 1; j < n; j++) {
-            b[k] -= lu[k * n + j] * b[j];
-        }
-        b[k] /= lu[k * n + k];
-    }
-}
 
 static double norm(const double *v, size_t n)
 {
@@ -87,14 +35,14 @@ int model_solve_loop(ModelData *m, size_t n, const size_t *index, const double *
             return 1;
         }
         jacobian(m, jac);
-        if (lu_factor(jac, n, m->pivot) != 0) {
+        if (dense_lu_factor(jac, n, m->pivot) != 0) {
             return 1;
         }
         for (size_t i = 0; i < n; i++) {
             step[i] = -f[i];
             x[i] = m->r[index[i]];
         }
-        lu_solve(jac, n, m->pivot, step);
+        dense_lu_solve(jac, n, m->pivot, step);
         int converged = 1;
         for (size_t i = 0; i < n; i++) {
             if (fabs(step[i]) > RELATIVE_TOLERANCE * (fabs(x[i]) + nominal[i])) {
