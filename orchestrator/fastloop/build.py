@@ -1,4 +1,4 @@
-"""Compile the closed-loop kernel (``c/*.c``, with the FMU runtime's ``dense_lu.c``) with gcc into
+"""Compile the closed-loop kernel (``c/*.c``, with the FMU runtime's ``dense_lu.h``) with gcc into
 ``build/fastloop/`` on first use.
 
 The library's name carries a hash of the sources and the compiler command, so an edited source
@@ -23,7 +23,7 @@ SOURCE_DIR = Path(__file__).resolve().parent / "c"
 SOURCES = ("fmu_me.c", "sdirk.c", "loop.c")
 HEADERS = ("kernel.h", "fmu_me.h", "sdirk.h")
 RUNTIME_DIR = Path(__file__).resolve().parent.parent / "fmubuild" / "runtime"
-SHARED = ("dense_lu.c", "dense_lu.h")
+SHARED = ("dense_lu.h",)
 """Taken from the FMU runtime (RUNTIME_DIR), so the kernel and the FMUs share one LU routine."""
 BUILD_DIR = Path(__file__).resolve().parent.parent.parent / "build" / "fastloop"
 """Where the kernel is built (git-ignored)."""
@@ -39,8 +39,7 @@ class KernelBuildError(RuntimeError):
 def command(output: Path) -> list[str]:
     """The gcc command that builds the kernel into ``output``."""
     return ["gcc", *FLAGS, f"-I{FMI_HEADERS_DIR}", f"-I{RUNTIME_DIR}", "-o", str(output),
-            *(str(SOURCE_DIR / name) for name in SOURCES),
-            *(str(RUNTIME_DIR / name) for name in SHARED if name.endswith(".c")), "-ldl", "-lm"]
+            *(str(SOURCE_DIR / name) for name in SOURCES), "-ldl", "-lm"]
 
 
 def kernel_library(build_dir: Path = BUILD_DIR) -> Path:

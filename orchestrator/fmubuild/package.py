@@ -19,7 +19,7 @@ import fmpy
 from .errors import BuildError
 
 RUNTIME_DIR = Path(__file__).parent / "runtime"
-RUNTIME_SOURCES = ("fmi2_runtime.c", "cosim_cvode.c", "loop_solver.c", "dense_lu.c", "samples.c")
+RUNTIME_SOURCES = ("fmi2_runtime.c", "cosim_cvode.c", "loop_solver.c", "samples.c")
 FMI_HEADERS_DIR = Path(fmpy.__file__).parent / "c-code"
 PLATFORM = "linux64"
 WARNING_FLAGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror")
