@@ -9,8 +9,8 @@ redesign, the 2 s closed loop on the 10 kN step and the metrics. Four paths:
 * ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
 
 ``evaluations()`` times each on one native thread, as a worker runs it (median, min, max of
-several runs, after one warm-up run that builds the kernel and opens the FMU), splits the fast path's time into design, kernel and the
-rest, and measures the accuracy of the fast path against the reference (largest deviation of
+several runs, after one warm-up run that builds the kernel and opens the FMU), splits the fast
+path's time into design, kernel and the rest, and measures the accuracy of the fast path against the reference (largest deviation of
 F_cl, P_usage and E_usage as % of peak, and the metrics side by side). It also measures the
 optimizer's throughput (evaluations per second with 1 and 2 worker processes, with OpenBLAS capped
 at one thread per worker and not, and with a two-worker Dask cluster on loopback) and `make fmus`
@@ -234,7 +234,6 @@ def throughput_scaling(measured: dict[str, list[dict]]) -> dict:
     return out
 
 
-
 SOAK_SAMPLES = 20
 """Memory is sampled this many times, evenly, over a soak."""
 
@@ -410,13 +409,9 @@ def table(results: dict) -> str:
 def soak_in_worker(**settings) -> dict:
     """:func:`soak` in a worker process started as the optimizer's process back end starts them
     (spawned, native threads capped at one)."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+    from .optimization.parallel import worker_pool
 
-    from .optimization.parallel import limit_native_threads
-
-    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"), initializer=limit_native_threads,
-                             initargs=(1,)) as pool:
+    with worker_pool(1) as pool:
         return pool.submit(soak, **settings).result()
 
 

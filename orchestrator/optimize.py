@@ -15,7 +15,7 @@ from pathlib import Path
 
 from . import ACTUATORS
 from .objectives import NonlinearWeights, TFWeights, objective
-from .optimization.parallel import make_backend
+from .optimization.parallel import backend_in_use
 from .optimization.search import Problem, SearchResult, SearchSettings, optimize
 from .optimization.space import ParameterSpace
 from .parameters import check_values, parameter_set, parameters
@@ -71,10 +71,7 @@ def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, wo
                       progress: bool = True, backend=None) -> ActuatorOptimum:
     """TF-based search from the initial set, then the nonlinear search from its result, then the
     Pareto sweep; all on ``backend`` if given, else on one made from ``workers`` and ``scheduler``."""
-    owned = backend is None
-    if owned:
-        backend = make_backend(workers, scheduler)
-    try:
+    with backend_in_use(backend, workers, scheduler) as backend:
         space = search_space(actuator)
         initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
         tf_problem = Problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
@@ -89,9 +86,6 @@ def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, wo
             problem = Problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
             sweep.append(optimize(problem, pareto_log(log_dir, actuator, share), budget.pareto, start=nonlinear.params,
                                   backend=backend, progress=progress))
-    finally:
-        if owned:
-            backend.close()
     return ActuatorOptimum(actuator, tf, nonlinear, sweep)
 
 
@@ -118,11 +112,8 @@ def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, w
     log_dir = out_dir / ("optimization_quick" if quick else "optimization")
     log_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    backend = make_backend(workers, scheduler)  # one pool for every search: workers start once
-    try:
+    with backend_in_use(None, workers, scheduler) as backend:  # one pool for every search: workers start once
         optima = [optimize_actuator(a, log_dir, budget, progress=progress, backend=backend) for a in actuators]
-    finally:
-        backend.close()
     search_s = time.perf_counter() - start
     summary = write_report(out_dir, optima, log_dir, workers=workers)
     summary.update(search_wall_s=search_s, total_wall_s=time.perf_counter() - start, quick=quick,

@@ -9,7 +9,6 @@ plant FMU, which agrees with ``closed_loop.run`` on the reference plant; tests/t
 from __future__ import annotations
 
 import dataclasses
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from itertools import product
 from pathlib import Path
@@ -21,7 +20,7 @@ from . import ACTUATORS
 from . import fastloop
 from .closed_loop import ClosedLoopFailure, ClosedLoopRun
 from .metrics import metrics
-from .optimization.parallel import limit_native_threads
+from .optimization.parallel import worker_pool
 from .paper import paper_energy
 from .parameters import PARAMETER_SETS, parameter_set
 from .scenarios import SCENARIOS
@@ -63,7 +62,7 @@ def run_cases(cases: list[Case], workers: int = 2) -> list[CaseResult]:
     native thread (see :mod:`orchestrator.optimization.parallel`)."""
     if workers == 1:
         return [run_case(c) for c in cases]
-    with ProcessPoolExecutor(workers, initializer=limit_native_threads, initargs=(1,)) as pool:
+    with worker_pool(workers) as pool:
         return list(pool.map(run_case, cases))
 
 

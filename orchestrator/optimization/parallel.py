@@ -8,8 +8,8 @@ after that it is logged as failed and the run goes on.
 
 One evaluation uses one core. numpy and scipy load OpenBLAS, which by default starts a thread per
 core; the controller design's small matrix products then keep both cores of this machine busy
-(measured: 1.99 s of CPU per second of wall time, one process alone) for about 8 % more speed, and
-two such workers fight over the cores. So every back end caps OpenBLAS (and any OpenMP runtime) at
+(measured: 1.99 s of CPU per second of wall time, one process alone) for at most a few percent
+more speed, and two such workers fight over the cores. So every back end caps OpenBLAS (and any OpenMP runtime) at
 one thread (``threads_per_worker``): in-process while a run lasts, in a worker process for its
 lifetime. Parallelism comes from the workers, one per core.
 """
@@ -24,6 +24,7 @@ import traceback
 import warnings
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
@@ -100,6 +101,13 @@ def limit_native_threads(threads: int | None = 1) -> None:
     _THREAD_LIMIT = threadpool_limits(limits=threads)
 
 
+def worker_pool(workers: int, threads_per_worker: int | None = 1) -> ProcessPoolExecutor:
+    """``workers`` worker processes, spawned (so each starts clean) with their native thread pools
+    capped at ``threads_per_worker`` (``None``: as the libraries start them)."""
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=limit_native_threads, initargs=(threads_per_worker,))
+
+
 def evaluate_point_on_dask(objective: Objective, params: Mapping[str, float]) -> PointResult:
     """:func:`evaluate_point` on a Dask worker, whose pools are capped at one thread on first use
     (Dask's nanny sets OPENBLAS_NUM_THREADS=1 by default; this holds for workers started otherwise)."""
@@ -137,17 +145,12 @@ class ProcessBackend:
             raise ValueError(f"workers must be at least 1, got {workers}")
         self.workers = workers
         self.threads_per_worker = threads_per_worker
-        self._context = multiprocessing.get_context("spawn")
         self._pool: ProcessPoolExecutor | None = None
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            self._pool = self._new_pool(self.workers)
+            self._pool = worker_pool(self.workers, self.threads_per_worker)
         return self._pool
-
-    def _new_pool(self, workers: int) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(workers, mp_context=self._context, initializer=limit_native_threads,
-                                   initargs=(self.threads_per_worker,))
 
     def _reset_pool(self) -> None:
         if self._pool is not None:
@@ -179,7 +182,7 @@ class ProcessBackend:
 
     def _retry_alone(self, objective: Objective, params: Mapping[str, float]) -> PointResult:
         """Second attempt in a fresh single-worker pool, so one bad point cannot take others down."""
-        with self._new_pool(1) as pool:
+        with worker_pool(1, self.threads_per_worker) as pool:
             try:
                 result = pool.submit(evaluate_point, objective, params).result()
             except BrokenProcessPool:
@@ -232,3 +235,17 @@ def make_backend(workers: int = 1, scheduler: str | None = None):
     if scheduler:
         return DaskBackend(scheduler)
     return SerialBackend() if workers == 1 else ProcessBackend(workers)
+
+
+@contextmanager
+def backend_in_use(backend=None, workers: int = 1, scheduler: str | None = None):
+    """``backend`` as given, left open for its owner; or a new one from :func:`make_backend`,
+    closed on leaving."""
+    if backend is not None:
+        yield backend
+        return
+    backend = make_backend(workers, scheduler)
+    try:
+        yield backend
+    finally:
+        backend.close()

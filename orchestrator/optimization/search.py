@@ -19,7 +19,7 @@ from scipy.optimize import differential_evolution, minimize
 from tqdm.auto import tqdm
 
 from .log import INFEASIBLE_COST, Evaluation, EvaluationLog, point_key
-from .parallel import Objective, make_backend
+from .parallel import Objective, backend_in_use
 from .space import ParameterSpace
 
 
@@ -122,20 +122,17 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
 
     ``start`` (parameter values) joins the initial population, so the search never ends worse
     than it. ``workers`` > 1 evaluates in that many local processes; ``scheduler`` (a Dask address)
-    uses a Dask cluster instead; ``backend`` (from :func:`make_backend`) reuses one the caller owns
+    uses a Dask cluster instead; ``backend`` (from :func:`~.parallel.make_backend`) reuses one the caller owns
     and closes, so a sequence of searches starts its worker processes once. The same seed and
     settings give the same result whatever the back end.
     """
     began = time.perf_counter()
     log = EvaluationLog(log_path)
-    owned = backend is None
-    if owned:
-        backend = make_backend(workers, scheduler)
     d = problem.space.dimension
     total = settings.popsize * d * (settings.maxiter + 1) + settings.polish_evaluations
     bar = tqdm(total=total, desc=problem.name, unit="eval", disable=not progress, leave=False)
-    evaluator = Evaluator(problem, log, backend, bar)
-    try:
+    with backend_in_use(backend, workers, scheduler) as backend, bar:
+        evaluator = Evaluator(problem, log, backend, bar)
         de = differential_evolution(
             evaluator.single, bounds=[(0.0, 1.0)] * d, seed=settings.seed, maxiter=settings.maxiter,
             popsize=settings.popsize, tol=settings.tol, updating="deferred", workers=evaluator,
@@ -144,10 +141,6 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
         if settings.polish_evaluations > 0:
             minimize(evaluator.single, de.x, method="Powell", bounds=[(0.0, 1.0)] * d,
                      options={"maxfev": settings.polish_evaluations, "xtol": 1e-4, "ftol": 1e-6})
-    finally:
-        bar.close()
-        if owned:
-            backend.close()
     asked = [r for r in evaluator.asked.values() if r is not None]
     ok = [r for r in asked if r.ok]
     if not ok:
