@@ -2,7 +2,7 @@
 
 Table 1 of the paper gives, per actuator, the optimized parameters with their bounds and three
 sets (initial, TF-based optimized, nonlinear optimized). The remaining constants come from
-``shared/reference/parameters.md``, which records where each one was read or how it was estimated.
+``docs/parameters.md``, which records where each one was read or how it was estimated.
 The Modelica package ``modelica/BrakeByWire`` carries the same defaults and bounds; the test
 ``tests/test_modelica_parameters.py`` checks that the two agree.
 """
@@ -18,8 +18,8 @@ PARAMETER_SETS = ("initial", "paper_tf", "paper_nl")
 """Table 1's columns: initial values, TF-based optimized, nonlinear optimized."""
 
 TABLE1 = "Table 1"
-AUTHOR_CODE = "parameters.md: first author's public MATLAB model"
-ESTIMATE = "parameters.md: engineering estimate"
+AUTHOR_CODE = "docs/parameters.md: first author's public model"
+ESTIMATE = "docs/parameters.md: engineering estimate"
 
 
 @dataclass(frozen=True)
@@ -101,7 +101,7 @@ EWB = (
     _t1("alpha", "rad", _deg(10), _deg(24.5), _deg(10), _deg(24.5), _deg(24), "Wedge angle"),
     _t1("m_w", "kg", 0.1, 0.5, 0.3, 2.9e-1, 3.15e-1, "Wedge mass"),
     Parameter("x_0", "m", 0.0, "Clearance of the pad in the normal direction",
-              "Eqs 9e and 9g, which carry no clearance (parameters.md gives none for the EWB)"),
+              "Eqs 9e and 9g, which carry no clearance (docs/parameters.md gives none for the EWB)"),
     Parameter("mu_cal", "1", 0.35, "Friction coefficient between pad and disc", AUTHOR_CODE),
     Parameter("K_ax", "N/m", 7.5e8, "Axial stiffness of the shaft", AUTHOR_CODE),
     Parameter("D_ax", "N.s/m", 9.3279e-5, "Axial damping of the shaft", AUTHOR_CODE),

@@ -1,7 +1,7 @@
 within ;
 package BrakeByWire "Bond-graph models of brake-by-wire actuators (EHB, EMB, EWB) after Arasteh and Assadian, Energies 15 (2022) 634"
   annotation (
-    version="0.1.0",
+    version="0.2.0",
     Documentation(info="<html>
 <p>Self-contained Modelica library (no dependency on the Modelica Standard Library) with:</p>
 <ul>
@@ -16,7 +16,7 @@ each composed from bond-graph elements and compilable to an FMU on its own;</li>
 <p>Sign convention: a port's flow is positive into the element, so e*f is the power the element takes in.
 Every dissipative element has a <code>lossPower</code> [W]; every storage element an <code>energy</code> [J].</p>
 <p>Parameter defaults are Table 1's initial set; constants the paper leaves out come from
-shared/reference/parameters.md (the origin is in each parameter's description). The Python package
+docs/parameters.md of the repository and the <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide</a> (the origin is in each parameter's description). The Python package
 <code>orchestrator.parameters</code> holds the same values, and a test checks that the two agree.</p>
 </html>"),
     Icon(graphics={Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,0}, fillColor={245,245,245}, fillPattern=FillPattern.Solid),

@@ -1,7 +1,7 @@
 """Linear plants of the actuators, derived from the physical parameters (SI units).
 
 EMB and EWB: in contact, friction neglected (the paper's Eqs 18, 20, 22 and their EWB analogue
-from Eqs 9). EHB: Eqs 5-7 linearized at u_0, q_c0 with the corrected A11 of paper-errata.md.
+from Eqs 9). EHB: Eqs 5-7 linearized at u_0, q_c0 with the corrected A11 of docs/paper-readings.md.
 Every plant is a python-control StateSpace with named inputs and outputs.
 """
 
@@ -105,7 +105,7 @@ def ehb_operating_point(p: Mapping[str, float]) -> tuple[float, float]:
 def ehb_plant(p: Mapping[str, float]) -> ct.StateSpace:
     """Eqs 5-7 from u_b [1] to F_cl [N] with u_d = 1 - u_b, in contact, affine term dropped.
 
-    A11 is the derivative of Eq 1 (paper-errata.md), not the misprinted entry; B is a column.
+    A11 is the derivative of Eq 1 (docs/paper-readings.md), not the misprinted entry; B is a column.
     """
     _, P_c0 = ehb_operating_point(p)
     stiff = p["beta_hf"] / p["V_cyl"]

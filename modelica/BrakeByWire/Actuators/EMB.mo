@@ -54,7 +54,7 @@ equation
     Documentation(info="<html>
 <p>A DC motor drives the caliper through a planetary gear and a ball screw (Figure 1b, Figure 2b).
 States: winding flux L_m I_m, rotor momentum J_m omega_m, LuGre bristle deflection z, caliper travel X_cal, and E_usage.</p>
-<p>Defaults are Table 1's initial EMB set, bounds Table 1's; x_0 and the LuGre constants are from shared/reference/parameters.md.</p>
+<p>Defaults are Table 1's initial EMB set, bounds Table 1's; x_0 and the LuGre constants are in the <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide</a>.</p>
 <p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,240,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,30},{90,-30}}, textString="EMB")}));

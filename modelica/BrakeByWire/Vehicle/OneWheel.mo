@@ -48,6 +48,6 @@ equation
   slip = tyre.s;
   annotation (Documentation(info="<html><p>The wheel's kinetic energy drives the bearing, brake and tyre; the tyre
 force decelerates the body. Every bond points out of the two 1-junctions, so the efforts at each sum to zero.
-Parameters from shared/reference/parameters.md; r_disc is an estimate.</p></html>"),
+Parameter origins: <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide.Parameters</a>; r_disc is an estimate.</p></html>"),
     Icon(graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={80,80,80}, fillPattern=FillPattern.Solid)}));
 end OneWheel;

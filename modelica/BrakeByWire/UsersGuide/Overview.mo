@@ -1,0 +1,21 @@
+within BrakeByWire.UsersGuide;
+class Overview "Overview of the library"
+  extends BrakeByWire.Icons.Information;
+  annotation (Documentation(info="<html>
+<p>The library needs no other library (not even the Modelica Standard Library). Its packages:</p>
+<ul>
+<li><a href=\"modelica://BrakeByWire.Interfaces\">Interfaces</a>: the bond-graph power port (effort, flow) and the signal connectors.</li>
+<li><a href=\"modelica://BrakeByWire.BondGraph\">BondGraph</a>: 0- and 1-junctions with any number of bonds,
+the sources Se, Sf, MSe, MSf, the elements R, C, I, TF, MTF, GY and the nonlinear elements of the actuators
+(turbulent orifice, one-sided contact stiffness, LuGre friction, self-reinforcing wedge), after Cellier's BondLib.</li>
+<li><a href=\"modelica://BrakeByWire.Actuators\">Actuators</a>: EHB (Eqs 1-4), EMB (Eqs 8, 10) and EWB (Eqs 9, 10),
+each a bond graph laid out as the paper's Figure 2 and compilable to an FMU on its own.</li>
+<li><a href=\"modelica://BrakeByWire.Vehicle\">Vehicle</a>: the one-wheel vehicle with a Burckhardt tyre and a disc brake.</li>
+<li><a href=\"modelica://BrakeByWire.Control\">Control</a>: the sampled (20 kHz) controllers of the closed loops and the force reference.</li>
+<li><a href=\"modelica://BrakeByWire.Blocks\">Blocks</a>: the few signal blocks the examples and controllers need.</li>
+<li><a href=\"modelica://BrakeByWire.Examples\">Examples</a>: open-loop experiments and a braking manoeuvre.</li>
+</ul>
+<p>The Python package of the repository (<code>orchestrator</code>) compiles the actuators and controllers to FMI 2.0
+FMUs, runs the closed loops and the optimizations of the paper; a Python model of the same equations checks
+the Modelica models.</p></html>"));
+end Overview;

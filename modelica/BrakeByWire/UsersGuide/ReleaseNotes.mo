@@ -1,0 +1,13 @@
+within BrakeByWire.UsersGuide;
+class ReleaseNotes "Release notes"
+  extends BrakeByWire.Icons.Information;
+  annotation (Documentation(info="<html>
+<h4>Version 0.2.0</h4>
+<ul>
+<li>User's Guide; the library carries its parameter provenance and modelling choices itself.</li>
+</ul>
+<h4>Version 0.1.0</h4>
+<ul>
+<li>Bond-graph elements, the EHB, EMB and EWB actuators, the one-wheel vehicle, sampled controllers and examples.</li>
+</ul></html>"));
+end ReleaseNotes;
