@@ -106,6 +106,12 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
             lines.append("        return 1;")
             lines.append("    }")
             loop_number += 1
+    for assertion in model.assertions:
+        message = f"assertion failed: {assertion.message} ({assertion.origin})"
+        lines.append(f"    if (!({printer.code(assertion.condition)})) {{")
+        lines.append(f"        m->failure = {_c_string(message)};")
+        lines.append("        return 1;")
+        lines.append("    }")
     lines += ["    (void)r;", "    return 0;", "}", "", "void model_event_indicators(ModelData *m, double *z)", "{"]
     if model.relations.relations:
         lines.append("    double *r = m->r;")

@@ -15,6 +15,7 @@ from typing import Any
 import rumoca
 import sympy
 
+from .attributes import check_attributes
 from .discrete import DiscreteUpdate, Sample, when_equations
 from .errors import BuildError
 from .translate import Matrix, RelationTable, Translator, as_number, element_name
@@ -41,6 +42,11 @@ class Variable:
     start: sympy.Expr | None
     binding: sympy.Expr | None
     symbol: sympy.Symbol
+    fixed: bool | None = None        # the declared fixed attribute (None: not given)
+    state_select: str = "Default"    # Never, Avoid, Default, Prefer or Always
+    final: bool = False              # a final parameter (not tunable)
+    declaration: str = ""            # 'file:line: text' of the declaration, for messages
+    nominal_given: bool = False      # a nominal attribute was written (literal or not)
 
 
 @dataclass
@@ -48,6 +54,15 @@ class Equation:
     """A continuous equation ``residual = 0`` with where it came from (``file:line: text``)."""
 
     residual: sympy.Expr
+    origin: str
+
+
+@dataclass
+class Assertion:
+    """assert(condition, message): evaluation fails with the message where condition is false."""
+
+    condition: sympy.Basic
+    message: str
     origin: str
 
 
@@ -76,6 +91,7 @@ class FlatModel:
     updates: list[DiscreteUpdate]
     discrete: list[str]              # variables assigned only in when-equations (discrete states)
     pre: list[sympy.Symbol]          # variables whose left limit pre() the updates read
+    assertions: list[Assertion]
 
 
 def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> FlatModel:
@@ -170,7 +186,7 @@ def _keyword(value: Any) -> str:
 
 
 def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, tuple[str, str]]) -> FlatModel:
-    _check_supported(class_name, flat)
+    _check_supported(class_name, flat, sources)
     raw_variables: dict[str, dict[str, Any]] = flat["variables"]
     constants = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Constant"}
     parameters = {name for name, v in raw_variables.items() if _keyword(v["variability"]) == "Parameter"}
@@ -181,7 +197,8 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
     translator = Translator(symbols, time_varying, relations, class_name)
     translator.symbols = {**symbols, **_constant_values(class_name, raw_variables, constants, translator)}
     translator.sizes = _sizes(raw_variables, parameters, flat.get("variable_type_names", {}), translator)
-    variables = _variables(raw_variables, flat.get("variable_type_names", {}), constants, parameters, translator)
+    variables = _variables(raw_variables, flat.get("variable_type_names", {}), constants, parameters, translator,
+                           flat.get("variable_final_flags") or {}, sources)
     equations = _equations(class_name, flat["equations"], raw_variables, variables, sources, translator)
     samples, updates = when_equations(class_name, flat.get("when_chains", []), variables, translator,
                                       lambda span, fallback: _origin(span, sources, fallback))
@@ -192,22 +209,44 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
         if variables[name].kind in ("parameter", "input"):
             raise BuildError(class_name, f"der() of {variables[name].kind} '{name}'",
                              "take der() of continuous variables only")
+    check_attributes(class_name, variables, states, discrete)
     _apply_initial_equations(class_name, flat.get("initial_equations", []), variables, states, sources, translator)
     return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
                      variables=variables, equations=equations, relations=relations, states=states,
                      experiment=_experiment(class_name, sources), samples=samples, updates=updates,
-                     discrete=discrete, pre=sorted(translator.pre_used, key=str))
+                     discrete=discrete, pre=sorted(translator.pre_used, key=str),
+                     assertions=_assertions(class_name, flat.get("assert_equations", []), sources, translator))
 
 
-def _check_supported(class_name: str, flat: dict[str, Any]) -> None:
+def _class_position(class_name: str, sources: dict[int, tuple[str, str]]) -> str:
+    """', file:line' of the class's declaration, or '' where it is not found."""
+    pattern = re.compile(rf"^[ \t]*(?:\w+\s+)*(?:model|block|class)\s+{re.escape(class_name.split('.')[-1])}\b", re.M)
+    for path, text in sources.values():
+        match = pattern.search(text)
+        if match:
+            line = text.count("\n", 0, match.start()) + 1
+            return f", {path}:{line}"
+    return ""
+
+
+def _check_supported(class_name: str, flat: dict[str, Any], sources: dict[int, tuple[str, str]]) -> None:
     """BuildError for the constructs the embedded back end does not translate."""
     for key, construct in (("algorithms", "algorithm sections"), ("initial_algorithms", "initial algorithms")):
         if flat.get(key):
             raise BuildError(class_name, f"{construct} are not supported by the embedded back end",
                              "express them as continuous equations with if-expressions, or build with COMPILER=omc")
+    if flat.get("is_partial"):
+        raise BuildError(f"{class_name}{_class_position(class_name, sources)}",
+                         "the class is partial (incomplete by declaration)",
+                         "build a class that extends it and completes it")
+    if flat.get("initial_assert_equations"):
+        raise BuildError(class_name, "assert() in an initial equation section is not supported by the embedded "
+                         "back end", "move the assert to the equation section (it is then checked at every "
+                         "evaluation, initialization included)")
     # rumoca keeps for-equations as templates and also writes out their scalar equations
     # ("interiors_materialized"); only templates without that copy would be missing.
-    if any(not e.get("interiors_materialized") for e in flat.get("structured_equations", [])):
+    if any(not e.get("interiors_materialized") for e in flat.get("structured_equations", []) +
+           flat.get("initial_structured_equations", [])):
         raise BuildError(class_name, "a for-equation that rumoca did not expand to scalar equations",
                          "use for-loops with parameter bounds, or build with COMPILER=omc")
     type_names: dict[str, str] = flat.get("variable_type_names", {})
@@ -258,7 +297,8 @@ def _constant_values(class_name: str, raw_variables: dict[str, dict[str, Any]], 
 
 
 def _variables(raw_variables: dict[str, dict[str, Any]], type_names: dict[str, str], constants: set[str],
-               parameters: set[str], translator: Translator) -> dict[str, Variable]:
+               parameters: set[str], translator: Translator, finals: dict[str, bool],
+               sources: dict[int, tuple[str, str]]) -> dict[str, Variable]:
     """The non-constant variables, arrays as their elements; inputs and outputs of components inside
     the model are locals."""
     variables: dict[str, Variable] = {}
@@ -286,9 +326,23 @@ def _variables(raw_variables: dict[str, dict[str, Any]], type_names: dict[str, s
                 unit=raw.get("unit") or None, description=raw.get("description") or None,
                 min=_number(attributes["min"][k]), max=_number(attributes["max"][k]),
                 nominal=_number(attributes["nominal"][k]), start=attributes["start"][k],
-                binding=attributes["binding"][k], symbol=element)
+                binding=attributes["binding"][k], symbol=element, fixed=_fixed(raw.get("fixed"), k),
+                state_select=_keyword(raw.get("state_select") or "Default"),
+                final=bool(finals.get(name)), declaration=_origin(raw.get("source_span"), sources,
+                                                                   f"declaration of {name}"),
+                nominal_given=raw.get("nominal") is not None)
     translator.where = class_name
     return variables
+
+
+def _fixed(raw: Any, k: int) -> bool | None:
+    """The fixed attribute of element k (rumoca gives a list, one entry or one per element)."""
+    if raw is None:
+        return None
+    values = raw if isinstance(raw, list) else [raw]
+    if not values:
+        return None
+    return bool(values[k] if k < len(values) else values[0])
 
 
 def _elements(translator: Translator, node: dict[str, Any] | None, n: int, name: str) -> list[sympy.Basic | None]:
@@ -352,7 +406,31 @@ def _apply_initial_equations(class_name: str, raw_equations: list[dict[str, Any]
         if state not in by_symbol or slope == 0 or slope.free_symbols - parameters:
             raise BuildError(class_name, f"initial equation {where} is not of the form state = f(parameters)",
                              "write it as a start value with fixed=true, or build with COMPILER=omc")
+        if by_symbol[state].fixed:
+            raise BuildError(class_name, f"over-determined initialization: '{state}' has fixed=true and the initial "
+                             f"equation {where} also sets it:\n    {by_symbol[state].declaration}",
+                             f"remove fixed=true from '{state}' or remove the initial equation")
         by_symbol[state].start = -residual.xreplace({state: sympy.Integer(0)}) / slope
+
+
+def _assertions(class_name: str, raw_asserts: list[dict[str, Any]], sources: dict[int, tuple[str, str]],
+                translator: Translator) -> list[Assertion]:
+    """assert(condition, "message") of the equation sections (conditions evaluated without events)."""
+    assertions = []
+    for raw in raw_asserts:
+        where = _origin(raw.get("span"), sources, "assert")
+        translator.where = f"{class_name}, {where}"
+        if raw.get("level") is not None:
+            raise BuildError(translator.where, "assert() with a level argument is not supported by the embedded "
+                             "back end", "drop the level argument (an assert is then an error)")
+        (kind, body), = raw["message"].items()
+        if kind != "Literal" or "String" not in body["value"]:
+            raise BuildError(translator.where, "assert() with a message that is not a string literal is not "
+                             "supported by the embedded back end", "write the message as one string literal")
+        condition = translator.expression(raw["condition"], events=False)
+        assertions.append(Assertion(condition=condition, message=body["value"]["String"], origin=where))
+    translator.where = class_name
+    return assertions
 
 
 def _fallback_origin(origin: Any) -> str:

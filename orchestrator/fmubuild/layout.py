@@ -121,7 +121,10 @@ def make_layout(model: FlatModel) -> Layout:
         if value is None:
             raise BuildError(where, f"parameter '{v.name}' has no value", "give it a binding, e.g. = 1.0")
         literal = _literal(value)
-        if literal is not None and v.symbol not in used:
+        if v.final:   # not tunable: computed from its binding, never set
+            add(v.name, v.symbol, v.value_type, "calculatedParameter", "fixed", "calculated", KIND_CALCULATED,
+                None, value, v)
+        elif literal is not None and v.symbol not in used:
             add(v.name, v.symbol, v.value_type, "local", "constant", "exact", KIND_COMPUTED, literal, None, v)
         elif literal is not None:
             add(v.name, v.symbol, v.value_type, "parameter", "fixed", "exact", KIND_PARAMETER, literal, None, v)

@@ -220,7 +220,8 @@ static int integrate_to(Instance *inst, double target)
                 return 1;
             }
         } else if (flag < 0) {
-            instance_log(inst, fmi2Error, "logStatusError", "CVODE failed at t = %g (flag %d)", t_reached, flag);
+            instance_log(inst, fmi2Error, "logStatusError", "CVODE failed at t = %g (flag %d)%s%s", t_reached, flag,
+                         inst->model.failure ? ": " : "", inst->model.failure ? inst->model.failure : "");
             return 1;
         } else if (flag == CV_TSTOP_RETURN) {
             break;

@@ -1,0 +1,136 @@
+"""The conformance suite of the embedded back end: small standard Modelica models (tests/models/conformance).
+
+Each supported model is built, validated by FMPy and simulated in Model Exchange (FMPy's CVODE) and
+Co-Simulation (the FMU's CVODE), and compared with its analytic solution. Each refused model is
+checked for the message and the position (file:line) of the refusal. The errors measured are in
+the comments; the tolerances are about ten times those.
+"""
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+import zipfile
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+from orchestrator.fmubuild.build import Target, build_fmus
+from orchestrator.fmubuild.errors import BuildError
+from orchestrator.fmubuild.frontend import load_flat_model
+from orchestrator.fmubuild.embedded import generate_sources
+
+LIBRARY = Path(__file__).parent / "models" / "conformance" / "Conformance"
+
+
+def _decay(rate: float, x0: float) -> Callable[[np.ndarray], dict[str, np.ndarray]]:
+    return lambda t: {"x": x0 * np.exp(-rate * t)}
+
+
+# model -> (analytic solution of the recorded variables at times t, largest error allowed in ME and CS)
+SUPPORTED: dict[str, tuple[Callable[[np.ndarray], dict[str, np.ndarray]], float]] = {
+    # measured (FMPy defaults, output every 0.01 s): ME 7.8e-8, CS 1.8e-7
+    "Decay": (_decay(2.0, 1.5), 2e-6),
+    # measured: ME 6.0e-8, CS 3.2e-8
+    "InitialStateFromParameter": (_decay(1.0, 1.5), 6e-7),
+    # measured: ME 7.9e-8, CS 3.1e-8
+    "FinalParameter": (_decay(3.0, 1.0), 8e-7),
+    # measured: ME 5.8e-8, CS 2.1e-8
+    "Asserted": (_decay(1.0, 1.0), 6e-7),
+}
+
+# model -> texts the refusal must contain (class, file:line of the construct, what is wrong, remedy)
+REFUSED: dict[str, list[str]] = {
+    "AlgebraicFixedStart": ["Conformance.AlgebraicFixedStart", "Conformance/AlgebraicFixedStart.mo:4:",
+                            "'y' has fixed=true but is not a state", "put the start value with fixed=true on the state"],
+    "PreferredAlgebraicFixedStart": ["Conformance/PreferredAlgebraicFixedStart.mo:4:",
+                                     "'y' has fixed=true but is not a state"],
+    "FreeParameter": ["Conformance/FreeParameter.mo:3:", "parameter 'p' has fixed=false",
+                      "bind 'p' to an expression of other parameters"],
+    "NeverState": ["Conformance/NeverState.mo:3:", "stateSelect=StateSelect.never but is differentiated",
+                   "remove stateSelect=StateSelect.never"],
+    "AlwaysState": ["Conformance/AlwaysState.mo:4:", "stateSelect=StateSelect.always but is not differentiated",
+                    "write the model with der(y)"],
+    "OverdeterminedStart": ["over-determined initialization", "Conformance/OverdeterminedStart.mo:5: x = 2",
+                            "Conformance/OverdeterminedStart.mo:3:", "remove fixed=true from 'x'"],
+    "ParameterNominal": ["Conformance/ParameterNominal.mo:4:", "nominal value of 'x' is not a literal number"],
+    "PartialDecay": ["Conformance/PartialDecay.mo:2:", "the class is partial"],
+    "SteadyState": ["Conformance/SteadyState.mo:7: der(x) = 0", "is not of the form state = f(parameters)"],
+    "BouncingBall": ["Conformance/BouncingBall.mo:11:", "when-conditions other than sample(start, interval)"],
+}
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory) -> dict[str, Path]:
+    targets = [Target(name, f"Conformance.{name}") for name in SUPPORTED]
+    return build_fmus(targets, LIBRARY, tmp_path_factory.mktemp("conformance"))
+
+
+def _simulate(fmu: Path, fmi_type: str, **options) -> np.ndarray:
+    return simulate_fmu(str(fmu), fmi_type=fmi_type, output_interval=0.01, **options)
+
+
+def test_every_model_of_the_package_is_in_the_suite():
+    names = (LIBRARY / "package.order").read_text().split()
+    assert sorted(names) == sorted([*SUPPORTED, *REFUSED])
+
+
+@pytest.mark.parametrize("name", SUPPORTED)
+def test_supported_model_validates(fmus, name):
+    assert validate_fmu(str(fmus[name])) == []
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+@pytest.mark.parametrize("name", SUPPORTED)
+def test_supported_model_matches_its_analytic_solution(fmus, name, fmi_type):
+    solution, tolerance = SUPPORTED[name]
+    result = _simulate(fmus[name], fmi_type)
+    expected = solution(result["time"])
+    for variable, values in expected.items():
+        error = np.max(np.abs(result[variable] - values))
+        assert error < tolerance, f"{name} {fmi_type} {variable}: error {error:.3g}"
+
+
+@pytest.mark.parametrize("name", REFUSED)
+def test_refused_model_names_what_and_where(name):
+    with pytest.raises(BuildError) as caught:
+        flat = load_flat_model(LIBRARY / "package.mo", f"Conformance.{name}", LIBRARY.parent)
+        generate_sources(flat, name)
+    message = str(caught.value)
+    for text in REFUSED[name]:
+        assert text in message, f"{text!r} missing from:\n{message}"
+    assert "what to do:" in message
+
+
+def _model_variable(fmu: Path, name: str) -> ET.Element:
+    with zipfile.ZipFile(fmu) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+    return next(v for v in root.iter("ScalarVariable") if v.get("name") == name)
+
+
+def test_a_final_parameter_is_not_tunable(fmus):
+    k = _model_variable(fmus["FinalParameter"], "k")
+    assert (k.get("causality"), k.get("variability")) == ("calculatedParameter", "fixed")
+    with pytest.raises(Exception):
+        _simulate(fmus["FinalParameter"], "ModelExchange", start_values={"k": 1.0})
+
+
+def test_a_literal_nominal_reaches_the_model_description(fmus):
+    assert _model_variable(fmus["Decay"], "x").find("Real").get("nominal") == "0.001"
+
+
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # FMPy's CVODE callback
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_a_failed_assert_stops_the_simulation_with_its_message(fmus, fmi_type):
+    messages = []
+
+    def logger(environment, instance, status, category, message):
+        messages.append(message.decode())
+
+    # x = exp(-t) passes the limit 0.5 at t = ln 2 = 0.69 s, inside the 1 s run
+    with pytest.raises(Exception):
+        _simulate(fmus["Asserted"], fmi_type, stop_time=1.0, logger=logger)
+    assert any("assertion failed: x fell below the limit" in m and "Asserted.mo:7" in m for m in messages), messages
