@@ -17,6 +17,10 @@ from . import ACTUATORS
 PARAMETER_SETS = ("initial", "paper_tf", "paper_nl")
 """Table 1's columns: initial values, TF-based optimized, nonlinear optimized."""
 
+BOUND_SLACK = 1e-9
+"""Relative slack on Table 1's bounds: a log-scaled search box reaches its corners only up to rounding.
+The Modelica actuators' parameter asserts use the same (``boundSlack``; a test holds them to it)."""
+
 TABLE1 = "Table 1"
 AUTHOR_CODE = "docs/parameters.md: first author's public model"
 ESTIMATE = "docs/parameters.md: engineering estimate"
@@ -187,7 +191,7 @@ def check_values(actuator: str, values: dict[str, float]) -> dict[str, float]:
         value = float(value)
         if not math.isfinite(value):
             raise ValueError(f"{actuator}.{name} = {value} is not a finite number")
-        if p.optimized and not (p.lower * (1 - 1e-9) <= value <= p.upper * (1 + 1e-9)):
+        if p.optimized and not (p.lower * (1 - BOUND_SLACK) <= value <= p.upper * (1 + BOUND_SLACK)):
             raise ValueError(f"{actuator}.{name} = {value:g} {p.unit} is outside Table 1's bounds "
                              f"[{p.lower:g}, {p.upper:g}] {p.unit}")
         full[name] = value

@@ -54,7 +54,7 @@ def test_msl_style_layout():
 
 def has_description(declaration: str) -> bool:
     """True when a one-line parameter declaration carries a description string after its modifiers."""
-    head = re.match(r"\s*parameter\s+\w+(?:\[[^\]]*\])?\s+\w+", declaration)
+    head = re.match(r"\s*parameter\s+[\w.]+(?:\[[^\]]*\])?\s+\w+", declaration)
     rest = declaration[head.end():]
     if rest.startswith("("):
         depth, quoted = 0, False
@@ -69,7 +69,7 @@ def has_description(declaration: str) -> bool:
 
 
 def test_every_parameter_has_a_description_and_no_msl():
-    declaration = re.compile(r"^\s*parameter\s+\w+(?:\[[^\]]*\])?\s+\w+.*$", re.MULTILINE)
+    declaration = re.compile(r"^\s*parameter\s+[\w.]+(?:\[[^\]]*\])?\s+\w+.*$", re.MULTILINE)
     for file in sorted((ROOT / "BrakeByWire").rglob("*.mo")):
         text = file.read_text()
         assert "Modelica." not in text.replace("modelica://", ""), f"{file} depends on the MSL"

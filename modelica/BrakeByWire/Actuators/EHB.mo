@@ -1,18 +1,18 @@
 within BrakeByWire.Actuators;
 model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
-  parameter Real V_cyl(unit="m3", min=1.6e-5, max=1.28e-4) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
-  parameter Real S_b(unit="m2", min=1e-7, max=4e-7) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
-  parameter Real S_p(unit="m2", min=6.38e-4, max=1.02e-2) = 1.6e-3 "Piston area (Table 1 initial)";
-  parameter Real m_p(unit="kg", min=0.5, max=2) = 1.973 "Piston and pad mass (Table 1 initial)";
-  parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 4.3e7 "Caliper stiffness (Table 1 initial)";
-  parameter Real S_d(unit="m2", min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)";
-  parameter Real P_in(unit="Pa", min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)";
-  parameter Real C_d(unit="1", min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)";
-  parameter Real rho(unit="kg/m3", min=0) = 850 "Brake fluid density (estimate: hydraulic oil default)";
-  parameter Real beta_hf(unit="Pa", min=0) = 1.4e9 "Bulk modulus of the brake fluid (estimate)";
-  parameter Real b_p(unit="N.s/m", min=0) = 2e3 "Pad damping (estimate: damping ratio about 0.1 on K_cal)";
-  parameter Real x_0(unit="m", min=0) = 0.15e-3 "Caliper clearance (estimate: as the EMB)";
-  parameter Real dp_smooth(unit="Pa", min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)";
+  parameter BrakeByWire.Units.Volume V_cyl(min=1.6e-5, max=1.28e-4) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
+  parameter BrakeByWire.Units.Area S_b(min=1e-7, max=4e-7) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
+  parameter BrakeByWire.Units.Area S_p(min=6.38e-4, max=1.02e-2) = 1.6e-3 "Piston area (Table 1 initial)";
+  parameter BrakeByWire.Units.Mass m_p(min=0.5, max=2) = 1.973 "Piston and pad mass (Table 1 initial)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 4.3e7 "Caliper stiffness (Table 1 initial)";
+  parameter BrakeByWire.Units.Area S_d(min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)";
+  parameter BrakeByWire.Units.Pressure P_in(min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)";
+  parameter BrakeByWire.Units.DimensionlessRatio C_d(min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)";
+  parameter BrakeByWire.Units.Density rho(min=0) = 850 "Brake fluid density (estimate: hydraulic oil default)";
+  parameter BrakeByWire.Units.BulkModulus beta_hf(min=0) = 1.4e9 "Bulk modulus of the brake fluid (estimate)";
+  parameter BrakeByWire.Units.TranslationalDampingConstant b_p(min=0) = 2e3 "Pad damping (estimate: damping ratio about 0.1 on K_cal)";
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (estimate: as the EMB)";
+  parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)";
 
   BrakeByWire.Interfaces.RealInput u_b(unit="1", min=0, max=1) "Build valve duty ratio (0 closed .. 1 open)"
     annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
@@ -50,10 +50,33 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
   BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper stiffness K_cal with clearance x_0"
     annotation (Placement(transformation(extent={{60,-10},{80,10}})));
 
-  Real P_source(unit="W") = supply.power "Power delivered by the supply";
-  Real P_loss(unit="W") = buildValve.lossPower + dumpValve.lossPower + padDamping.lossPower "Power dissipated by all dissipative elements";
-  Real E_stored(unit="J") = fluid.energy + padMass.energy + caliper.energy "Energy held by all storage elements";
+  BrakeByWire.Units.Power P_source = supply.power "Power delivered by the supply";
+  BrakeByWire.Units.Power P_loss = buildValve.lossPower + dumpValve.lossPower + padDamping.lossPower "Power dissipated by all dissipative elements";
+  BrakeByWire.Units.Energy E_stored = fluid.energy + padMass.energy + caliper.energy "Energy held by all storage elements";
+protected
+  constant Real boundSlack = 1e-9
+    "Relative slack on Table 1's bounds, that of orchestrator.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
+  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
+  // (with the relative slack boundSlack), the sign of the others.
+  assert(V_cyl >= 1.6e-5*(1 - boundSlack) and V_cyl <= 0.000128*(1 + boundSlack),
+    "EHB: V_cyl (cylinder fluid volume) must lie within Table 1's bounds [1.6e-5, 0.000128] m3");
+  assert(S_b >= 1e-7*(1 - boundSlack) and S_b <= 4e-7*(1 + boundSlack),
+    "EHB: S_b (build valve area when fully open) must lie within Table 1's bounds [1e-7, 4e-7] m2");
+  assert(S_p >= 0.000638*(1 - boundSlack) and S_p <= 0.0102*(1 + boundSlack),
+    "EHB: S_p (piston area) must lie within Table 1's bounds [0.000638, 0.0102] m2");
+  assert(m_p >= 0.5*(1 - boundSlack) and m_p <= 2*(1 + boundSlack),
+    "EHB: m_p (piston and pad mass) must lie within Table 1's bounds [0.5, 2] kg");
+  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
+    "EHB: K_cal (caliper stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
+  assert(S_d > 0, "EHB: S_d (dump valve area) must be positive");
+  assert(P_in > 0, "EHB: P_in (supply pressure) must be positive");
+  assert(C_d > 0, "EHB: C_d (discharge coefficient) must be positive");
+  assert(rho > 0, "EHB: rho (fluid density) must be positive");
+  assert(beta_hf > 0, "EHB: beta_hf (bulk modulus) must be positive");
+  assert(b_p >= 0, "EHB: b_p (pad damping) must be zero or positive");
+  assert(x_0 >= 0, "EHB: x_0 (caliper clearance) must be zero or positive");
+  assert(dp_smooth > 0, "EHB: dp_smooth (orifice smoothing pressure) must be positive");
   connect(u_b, buildValve.u);
   connect(u_d, dumpValve.u);
   connect(supply.port, buildLine.portsIn[1]);

@@ -1,27 +1,27 @@
 within BrakeByWire.Actuators;
 model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
-  parameter Real L_m(unit="H", min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
-  parameter Real R_m(unit="Ohm", min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
-  parameter Real J_m(unit="kg.m2", min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
-  parameter Real D_m(unit="N.m.s/rad", min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
-  parameter Real N_s(unit="m/rad", min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
-  parameter Real N_p(unit="1", min=0.022556390977443608, max=0.06766917293233082) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
-  parameter Real K_cal(unit="N/m", min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
-  parameter Real K_t(unit="N.m/A", min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
-  parameter Real alpha(unit="rad", displayUnit="deg", min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
-  parameter Real m_w(unit="kg", min=0.1, max=0.5) = 0.3 "Wedge mass (Table 1 initial)";
-  parameter Real x_0(unit="m", min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)";
-  parameter Real mu_cal(unit="1", min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)";
-  parameter Real K_ax(unit="N/m", min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)";
-  parameter Real D_ax(unit="N.s/m", min=0) = 9.3279e-5 "Axial damping of the shaft (first author's model)";
-  parameter Real sigma_0(unit="N.m/rad", min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
-  parameter Real sigma_1(unit="N.m.s/rad", min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
-  parameter Real sigma_2(unit="N.m.s/rad", min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)";
-  parameter Real omega_s(unit="rad/s", min=0) = 0.5 "LuGre Stribeck speed (estimate)";
-  parameter Real j(unit="1", min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)";
-  parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)";
-  parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)";
-  parameter Real tau_s(unit="N.m", min=0) = 0.0379 "Static friction torque at no load (first author's model)";
+  parameter BrakeByWire.Units.Inductance L_m(min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
+  parameter BrakeByWire.Units.Resistance R_m(min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
+  parameter BrakeByWire.Units.MomentOfInertia J_m(min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
+  parameter BrakeByWire.Units.LeadPerAngle N_s(min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
+  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0.022556390977443608, max=0.06766917293233082) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
+  parameter BrakeByWire.Units.Angle alpha(min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
+  parameter BrakeByWire.Units.Mass m_w(min=0.1, max=0.5) = 0.3 "Wedge mass (Table 1 initial)";
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)";
+  parameter BrakeByWire.Units.DimensionlessRatio mu_cal(min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_ax(min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)";
+  parameter BrakeByWire.Units.TranslationalDampingConstant D_ax(min=0) = 9.3279e-5 "Axial damping of the shaft (first author's model)";
+  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)";
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "LuGre Stribeck speed (estimate)";
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)";
+  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)";
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)";
+  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)";
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
@@ -59,12 +59,49 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
   BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper and pad stiffness K_cal (normal direction)"
     annotation (Placement(transformation(extent={{80,-40},{100,-20}})));
 
-  Real X_w(unit="m") = caliper.x/tan(alpha) "Wedge travel";
-  Real F_B(unit="N") = wedge.F_B "Braking (friction) force on the disc, Eq 9g";
-  Real P_source(unit="W") = drive.supply.power + wedge.discPower "Power delivered by all sources (supply and disc friction)";
-  Real P_loss(unit="W") = drive.P_loss + shaftDamping.lossPower "Power dissipated by all dissipative elements";
-  Real E_stored(unit="J") = drive.E_stored + shaftStiffness.energy + wedgeMass.energy + caliper.energy "Energy held by all storage elements";
+  BrakeByWire.Units.Length X_w = caliper.x/tan(alpha) "Wedge travel";
+  BrakeByWire.Units.Force F_B = wedge.F_B "Braking (friction) force on the disc, Eq 9g";
+  BrakeByWire.Units.Power P_source = drive.supply.power + wedge.discPower "Power delivered by all sources (supply and disc friction)";
+  BrakeByWire.Units.Power P_loss = drive.P_loss + shaftDamping.lossPower "Power dissipated by all dissipative elements";
+  BrakeByWire.Units.Energy E_stored = drive.E_stored + shaftStiffness.energy + wedgeMass.energy + caliper.energy "Energy held by all storage elements";
+protected
+  constant Real boundSlack = 1e-9
+    "Relative slack on Table 1's bounds, that of orchestrator.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
+  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
+  // (with the relative slack boundSlack), the sign of the others.
+  assert(L_m >= 4.48e-5*(1 - boundSlack) and L_m <= 0.005*(1 + boundSlack),
+    "EWB: L_m (motor inductance) must lie within Table 1's bounds [4.48e-5, 0.005] H");
+  assert(R_m >= 0.025*(1 - boundSlack) and R_m <= 0.1*(1 + boundSlack),
+    "EWB: R_m (motor resistance) must lie within Table 1's bounds [0.025, 0.1] Ohm");
+  assert(J_m >= 6e-5*(1 - boundSlack) and J_m <= 0.00058*(1 + boundSlack),
+    "EWB: J_m (moment of inertia of motor, gears and screw) must lie within Table 1's bounds [6e-5, 0.00058] kg.m2");
+  assert(D_m >= 0.0002*(1 - boundSlack) and D_m <= 0.015*(1 + boundSlack),
+    "EWB: D_m (viscous friction of the drive train) must lie within Table 1's bounds [0.0002, 0.015] N.m.s/rad");
+  assert(N_s >= 7.96e-5*(1 - boundSlack) and N_s <= 0.000796*(1 + boundSlack),
+    "EWB: N_s (screw lead per radian) must lie within Table 1's bounds [7.96e-5, 0.000796] m/rad");
+  assert(N_p >= 6/266*(1 - boundSlack) and N_p <= 18/266*(1 + boundSlack),
+    "EWB: N_p (gear reduction) must lie within Table 1's bounds [6/266, 18/266]");
+  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
+    "EWB: K_cal (caliper and wedge-to-disc stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
+  assert(K_t >= 0.05*(1 - boundSlack) and K_t <= 0.52*(1 + boundSlack),
+    "EWB: K_t (motor torque and back-EMF constant) must lie within Table 1's bounds [0.05, 0.52] N.m/A");
+  assert(alpha >= 0.17453292519943295*(1 - boundSlack) and alpha <= 0.4276056667386107*(1 + boundSlack),
+    "EWB: alpha (wedge angle) must lie within Table 1's bounds [10, 24.5] deg");
+  assert(m_w >= 0.1*(1 - boundSlack) and m_w <= 0.5*(1 + boundSlack),
+    "EWB: m_w (wedge mass) must lie within Table 1's bounds [0.1, 0.5] kg");
+  assert(x_0 >= 0, "EWB: x_0 (pad clearance) must be zero or positive");
+  assert(mu_cal >= 0, "EWB: mu_cal (pad friction coefficient) must be zero or positive");
+  assert(K_ax > 0, "EWB: K_ax (shaft axial stiffness) must be positive");
+  assert(D_ax >= 0, "EWB: D_ax (shaft axial damping) must be zero or positive");
+  assert(sigma_0 >= 0, "EWB: sigma_0 (bristle stiffness) must be zero (friction off) or positive");
+  assert(sigma_1 >= 0, "EWB: sigma_1 (bristle damping) must be zero or positive");
+  assert(sigma_2 >= 0, "EWB: sigma_2 (viscous coefficient) must be zero or positive");
+  assert(omega_s > 0, "EWB: omega_s (Stribeck speed) must be positive");
+  assert(j > 0, "EWB: j (Stribeck exponent) must be positive");
+  assert(C >= 0, "EWB: C (Coulomb torque) must be zero or positive");
+  assert(G >= 0, "EWB: G (load growth of the friction torque) must be zero or positive");
+  assert(tau_s >= 0, "EWB: tau_s (static friction torque) must be zero or positive");
   connect(V_in, drive.V_in);
   connect(drive.port_b, shaftEnd.ports[1]);
   connect(shaftEnd.ports[2], shaftCompliance.portsIn[1]);

@@ -2,7 +2,7 @@ within BrakeByWire.Blocks;
 block Step "Step signal: offset before startTime, offset + height from startTime on"
   parameter Real height = 1 "Height of the step";
   parameter Real offset = 0 "Value before the step";
-  parameter Real startTime(unit="s") = 0 "Time of the step";
+  parameter BrakeByWire.Units.Time startTime = 0 "Time of the step";
   BrakeByWire.Interfaces.RealOutput y "Step signal"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
 equation

@@ -1,8 +1,8 @@
 within BrakeByWire.Control;
 block ClearanceApproach "Closes the pad clearance at a fixed speed; the force loop takes over at first contact"
-  parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period";
-  parameter Real F_contact(unit="N") = 1 "Clamp force that counts as first contact";
-  parameter Real enabled(unit="1") = 1 "1: close the clearance first; 0: no clearance, the pads touch from the start";
+  parameter BrakeByWire.Units.Time Ts(min=0) = 5e-5 "Sample period";
+  parameter BrakeByWire.Units.Force F_contact = 1 "Clamp force that counts as first contact";
+  parameter BrakeByWire.Units.DimensionlessRatio enabled = 1 "1: close the clearance first; 0: no clearance, the pads touch from the start";
   BrakeByWire.Interfaces.RealInput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
@@ -12,6 +12,7 @@ block ClearanceApproach "Closes the pad clearance at a fixed speed; the force lo
   discrete Boolean touched_before(start=false, fixed=true) "Contact seen at an earlier sample";
   Boolean touched "Contact seen up to now";
 equation
+  assert(Ts > 0, "ClearanceApproach: the sample period Ts must be positive");
   touched = touched_before or F_cl > F_contact;
   active = enabled > 0.5 and not touched and F_ref > 0;
   when sample(Ts, Ts) then

@@ -1,13 +1,13 @@
 within BrakeByWire.Control;
 block EHBController "EHB force loop with the valve logic of Fig. 5: u_b from the controller, u_d = 1 - u_b, both closed in the dead band"
-  parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period (20 kHz)";
+  parameter BrakeByWire.Units.Time Ts(min=0) = 5e-5 "Sample period (20 kHz)";
   parameter Integer n_force(min=1) = 4 "Order of the force controller (maximum; padded with zeros)";
   parameter Real[n_force, n_force] A_force = zeros(n_force, n_force) "Force controller: state matrix";
   parameter Real[n_force] B_force = zeros(n_force) "Force controller: input matrix";
   parameter Real[n_force] C_force = zeros(n_force) "Force controller: output matrix";
   parameter Real D_force = 0 "Force controller: feed-through [1/N]";
   parameter Real k_aw_force = 0 "Force controller: anti-windup gain [N]";
-  parameter Real deadband(unit="N", min=0) = 100 "Both valves close while |F_ref - F_cl| is below this";
+  parameter BrakeByWire.Units.Force deadband(min=0) = 100 "Both valves close while |F_ref - F_cl| is below this";
   BrakeByWire.Interfaces.RealInput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
@@ -22,6 +22,7 @@ block EHBController "EHB force loop with the valve logic of Fig. 5: u_b from the
     k_aw=k_aw_force) "Force controller";
   BrakeByWire.Control.Limiter valveLimit(lower=0, upper=1) "Duty-ratio range of the build valve";
 equation
+  assert(deadband >= 0, "EHBController: the dead band must be zero or positive");
   force.e = F_ref - F_cl;
   force.u_ff = 0;
   force.hold = false;

@@ -1,10 +1,11 @@
 within BrakeByWire.Control;
 block ForceReference "Clamp-force reference of the closed-loop scenarios: a step to F_target at t = 0, or a ramp at rate saturating there"
-  parameter Real F_target(unit="N") = 10e3 "Final clamp force";
-  parameter Real rate(unit="N/s", min=0) = 0 "Ramp rate (0: a step to F_target at t = 0)";
+  parameter BrakeByWire.Units.Force F_target = 10e3 "Final clamp force";
+  parameter BrakeByWire.Units.ForceRate rate(min=0) = 0 "Ramp rate (0: a step to F_target at t = 0)";
   BrakeByWire.Interfaces.RealOutput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
 equation
+  assert(rate >= 0, "ForceReference: the ramp rate must be zero (a step) or positive");
   F_ref = if rate > 0 then min(rate*time, F_target) else F_target;
   annotation (Documentation(info="<html>
 <p><code>orchestrator.scenarios.Scenario.reference</code> as a block (<code>rate = 0</code> for the step, whose

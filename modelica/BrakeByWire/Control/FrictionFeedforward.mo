@@ -1,12 +1,12 @@
 within BrakeByWire.Control;
 block FrictionFeedforward "Current that cancels the steady LuGre friction in the direction the force must move"
-  parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
-  parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Growth of the Coulomb and static torques with the clamp force, Eq 10d";
-  parameter Real tau_s(unit="N.m", min=0) = 0.0379 "Static friction torque at no load";
-  parameter Real omega_s(unit="rad/s", min=0) = 0.5 "Stribeck speed";
-  parameter Real j(unit="1", min=0) = 2 "Stribeck shape exponent";
-  parameter Real K_t(unit="N.m/A", min=0) = 0.0697 "Motor torque constant";
-  parameter Real band(unit="N", min=0) = 100 "Force error over which the feed-forward goes from zero to its full value";
+  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Growth of the Coulomb and static torques with the clamp force, Eq 10d";
+  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load";
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "Stribeck speed";
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "Stribeck shape exponent";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 0.0697 "Motor torque constant";
+  parameter BrakeByWire.Units.Force band(min=0) = 100 "Force error over which the feed-forward goes from zero to its full value";
   BrakeByWire.Interfaces.RealInput e_F(unit="N") "Force error F_ref - F_cl"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
@@ -15,12 +15,15 @@ block FrictionFeedforward "Current that cancels the steady LuGre friction in the
     annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
   BrakeByWire.Interfaces.RealOutput I_ff(unit="A") "Feed-forward current"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-  Real load(unit="N.m") "Load-dependent part of the friction levels, G max(F_cl, 0)";
-  Real tau_c(unit="N.m") "Coulomb level";
-  Real tau_static(unit="N.m") "Static level";
-  Real g(unit="N.m") "Stribeck curve at the measured speed";
-  Real direction(unit="1") "e_F / band limited to [-1, 1]";
+  BrakeByWire.Units.Torque load "Load-dependent part of the friction levels, G max(F_cl, 0)";
+  BrakeByWire.Units.Torque tau_c "Coulomb level";
+  BrakeByWire.Units.Torque tau_static "Static level";
+  BrakeByWire.Units.Torque g "Stribeck curve at the measured speed";
+  BrakeByWire.Units.DimensionlessRatio direction "e_F / band limited to [-1, 1]";
 equation
+  assert(K_t > 0, "FrictionFeedforward: the torque constant K_t must be positive");
+  assert(omega_s > 0, "FrictionFeedforward: the Stribeck speed omega_s must be positive");
+  assert(band > 0, "FrictionFeedforward: the force band must be positive");
   load = G*noEvent(if F_cl > 0 then F_cl else 0);
   tau_c = C + load;
   tau_static = tau_s + load;

@@ -7,6 +7,7 @@ block Limiter "Saturation y = min(max(u, lower), upper)"
   BrakeByWire.Interfaces.RealOutput y "Limited signal"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
 equation
+  assert(upper >= lower, "Limiter: the limits must be consistent (upper >= lower)");
   y = noEvent(if u > upper then upper elseif u < lower then lower else u);
   annotation (Documentation(info="<html><p>The limits of the loops: +/-42 V supply voltage, +/-25 A motor current,
 the EHB valve duty ratio in [0, 1]. No event: the signals it limits change only at the samples.</p></html>"),

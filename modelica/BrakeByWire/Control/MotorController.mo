@@ -1,6 +1,6 @@
 within BrakeByWire.Control;
 block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current loops, friction feed-forward and clearance approach"
-  parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period (20 kHz)";
+  parameter BrakeByWire.Units.Time Ts(min=0) = 5e-5 "Sample period (20 kHz)";
   parameter Integer n_current(min=1) = 2 "Order of the current controller (maximum; padded with zeros)";
   parameter Integer n_speed(min=1) = 12 "Order of the speed controller (maximum; padded with zeros)";
   parameter Integer n_force(min=1) = 14 "Order of the force controller (maximum; padded with zeros)";
@@ -18,19 +18,19 @@ block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current l
   parameter Real[n_force] B_force = zeros(n_force) "Force controller: input matrix";
   parameter Real[n_force] C_force = zeros(n_force) "Force controller: output matrix";
   parameter Real D_force = 0 "Force controller: feed-through [rad/(N.s)]";
-  parameter Real V_max(unit="V", min=0) = 42 "Supply voltage limit";
-  parameter Real I_max(unit="A", min=0) = 25 "Motor current limit";
-  parameter Real omega_approach(unit="rad/s") = 0 "Motor speed that closes the clearance at the approach speed";
-  parameter Real F_contact(unit="N") = 1 "Clamp force that counts as first contact";
-  parameter Real approach_on(unit="1") = 1 "1: close the clearance first; 0: the actuator has no clearance";
+  parameter BrakeByWire.Units.Voltage V_max(min=0) = 42 "Supply voltage limit";
+  parameter BrakeByWire.Units.Current I_max(min=0) = 25 "Motor current limit";
+  parameter BrakeByWire.Units.AngularVelocity omega_approach = 0 "Motor speed that closes the clearance at the approach speed";
+  parameter BrakeByWire.Units.Force F_contact = 1 "Clamp force that counts as first contact";
+  parameter BrakeByWire.Units.DimensionlessRatio approach_on = 1 "1: close the clearance first; 0: the actuator has no clearance";
   parameter Boolean compensate_friction = true "Add the friction feed-forward current to the speed loop";
-  parameter Real C(unit="N.m", min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
-  parameter Real G(unit="N.m/N", min=0) = 1.17e-5 "Growth of the friction levels with the clamp force, Eq 10d";
-  parameter Real tau_s(unit="N.m", min=0) = 0.0379 "Static friction torque at no load";
-  parameter Real omega_s(unit="rad/s", min=0) = 0.5 "Stribeck speed";
-  parameter Real j(unit="1", min=0) = 2 "Stribeck shape exponent";
-  parameter Real K_t(unit="N.m/A", min=0) = 0.0697 "Motor torque constant";
-  parameter Real band(unit="N", min=0) = 100 "Force error over which the friction feed-forward reaches its full value";
+  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d";
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Growth of the friction levels with the clamp force, Eq 10d";
+  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load";
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "Stribeck speed";
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "Stribeck shape exponent";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 0.0697 "Motor torque constant";
+  parameter BrakeByWire.Units.Force band(min=0) = 100 "Force error over which the friction feed-forward reaches its full value";
   BrakeByWire.Interfaces.RealInput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{-140,60},{-100,100}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
@@ -57,6 +57,8 @@ block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current l
     "Friction feed-forward current";
   BrakeByWire.Control.ClearanceApproach approach(Ts=Ts, F_contact=F_contact, enabled=approach_on) "Clearance approach at a fixed pad speed";
 equation
+  assert(V_max > 0, "MotorController: the voltage limit V_max must be positive");
+  assert(I_max > 0, "MotorController: the current limit I_max must be positive");
   approach.F_ref = F_ref;
   approach.F_cl = F_cl;
   force.e = F_ref - F_cl;

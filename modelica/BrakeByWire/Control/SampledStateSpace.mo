@@ -1,7 +1,7 @@
 within BrakeByWire.Control;
 block SampledStateSpace "Discrete-time state space with gain anti-windup: u = C x + D e + u_ff, x+ = A x + B (e + k_aw (u_sat - u))"
   parameter Integer n(min=1) = 2 "Order (a maximum: pad a smaller design with zeros)";
-  parameter Real Ts(unit="s", min=0) = 5e-5 "Sample period (the control rate's inverse)";
+  parameter BrakeByWire.Units.Time Ts(min=0) = 5e-5 "Sample period (the control rate's inverse)";
   parameter Real[n, n] A = zeros(n, n) "State matrix of the discretized controller";
   parameter Real[n] B = zeros(n) "Input matrix (a column)";
   parameter Real[n] C = zeros(n) "Output matrix (a row)";
@@ -19,8 +19,9 @@ block SampledStateSpace "Discrete-time state space with gain anti-windup: u = C 
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   discrete Real x[n](each start=0, each fixed=true) "Controller state, changed only at the samples";
   Real v "Input of the state update, e + k_aw (u_sat - u)";
-  Real keep(unit="1") "0 while hold is true, 1 otherwise";
+  BrakeByWire.Units.DimensionlessRatio keep "0 while hold is true, 1 otherwise";
 equation
+  assert(Ts > 0, "SampledStateSpace: the sample period Ts must be positive");
   u = C*x + D*e + u_ff;
   v = e + k_aw*(u_sat - u);
   keep = if hold then 0 else 1;

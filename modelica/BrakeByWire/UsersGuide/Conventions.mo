@@ -18,8 +18,12 @@ velocity [m/s] or volume flow [m3/s]. The domain belongs to the element, not to 
 </ul>
 <h4>Units and parameters</h4>
 <ul>
-<li>SI units throughout, declared on every parameter and variable; angles in rad
+<li>SI units throughout, declared with the types of <a href=\"modelica://BrakeByWire.Units\">Units</a>; angles in rad
 (displayed in deg).</li>
+<li>Every actuator parameter is checked when the model initializes (an <code>assert</code>, as in the MSL):
+a parameter that Table 1 optimizes must lie inside Table 1's bounds (up to a relative 1e-9), the other physical
+quantities must be positive (or not negative, for clearances, damping and friction); the wedge angle lies in
+(0, pi/2). A violated check stops the simulation with a message naming the parameter.</li>
 <li>The generic elements of <code>BondGraph.Elements</code> are domain-neutral and carry no unit; the actuators bind them
 to parameters with units.</li>
 </ul>

@@ -4,6 +4,7 @@ class Overview "Overview of the library"
   annotation (Documentation(info="<html>
 <p>The library needs no other library (not even the Modelica Standard Library). Its packages:</p>
 <ul>
+<li><a href=\"modelica://BrakeByWire.Units\">Units</a>: the physical types (SI) of parameters and variables.</li>
 <li><a href=\"modelica://BrakeByWire.Interfaces\">Interfaces</a>: the bond-graph power port (effort, flow) and the signal connectors.</li>
 <li><a href=\"modelica://BrakeByWire.BondGraph\">BondGraph</a>: 0- and 1-junctions with any number of bonds,
 the sources Se, Sf, MSe, MSf, the elements R, C, I, TF, MTF, GY and the nonlinear elements of the actuators

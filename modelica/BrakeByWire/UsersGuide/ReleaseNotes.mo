@@ -5,6 +5,8 @@ class ReleaseNotes "Release notes"
 <h4>Version 0.2.0</h4>
 <ul>
 <li>User's Guide; the library carries its parameter provenance and modelling choices itself.</li>
+<li>Units package (SI types after the MSL); parameter checks at initialization (Table 1's bounds, positive
+physical quantities, 0 &lt; alpha &lt; pi/2) with messages naming the parameter.</li>
 </ul>
 <h4>Version 0.1.0</h4>
 <ul>

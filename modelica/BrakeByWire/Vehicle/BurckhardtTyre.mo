@@ -1,17 +1,17 @@
 within BrakeByWire.Vehicle;
 model BurckhardtTyre "Longitudinal tyre force from slip, Burckhardt law (dissipative two-port)"
   extends BrakeByWire.Interfaces.TwoPort;
-  parameter Real F_z(unit="N", min=0) "Normal load on the tyre";
-  parameter Real c1(unit="1") = 1.2801 "Burckhardt c1 (dry asphalt, first author's model)";
-  parameter Real c2(unit="1") = 23.99 "Burckhardt c2 (dry asphalt, first author's model)";
-  parameter Real c3(unit="1") = 0.52 "Burckhardt c3 (dry asphalt, first author's model)";
-  parameter Real v_min(unit="m/s", min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)";
-  Real v_rim(unit="m/s") "Speed of the tyre's rim, omega*R_eff (flow into port_a)";
-  Real v(unit="m/s") "Vehicle speed (flow into port_b)";
-  Real s(unit="1") "Longitudinal slip, positive when braking";
-  Real mu(unit="1") "Tyre-road friction coefficient";
-  Real F_x(unit="N") "Tyre force: decelerates the vehicle, spins up the wheel";
-  Real lossPower(unit="W") "Power dissipated in the contact patch";
+  parameter BrakeByWire.Units.Force F_z(min=0) "Normal load on the tyre";
+  parameter BrakeByWire.Units.DimensionlessRatio c1 = 1.2801 "Burckhardt c1 (dry asphalt, first author's model)";
+  parameter BrakeByWire.Units.DimensionlessRatio c2 = 23.99 "Burckhardt c2 (dry asphalt, first author's model)";
+  parameter BrakeByWire.Units.DimensionlessRatio c3 = 0.52 "Burckhardt c3 (dry asphalt, first author's model)";
+  parameter BrakeByWire.Units.Velocity v_min(min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)";
+  BrakeByWire.Units.Velocity v_rim "Speed of the tyre's rim, omega*R_eff (flow into port_a)";
+  BrakeByWire.Units.Velocity v "Vehicle speed (flow into port_b)";
+  BrakeByWire.Units.DimensionlessRatio s "Longitudinal slip, positive when braking";
+  BrakeByWire.Units.DimensionlessRatio mu "Tyre-road friction coefficient";
+  BrakeByWire.Units.Force F_x "Tyre force: decelerates the vehicle, spins up the wheel";
+  BrakeByWire.Units.Power lossPower "Power dissipated in the contact patch";
 equation
   v_rim = port_a.f;
   v = port_b.f;

@@ -1,13 +1,13 @@
 within BrakeByWire.Vehicle;
 model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt tyre and disc brake"
-  parameter Real M(unit="kg", min=0) = 400 "Quarter-car mass (first author's model)";
-  parameter Real J_y(unit="kg.m2", min=0) = 1.17 "Wheel inertia (first author's model)";
-  parameter Real R_eff(unit="m", min=0) = 0.3 "Wheel effective radius (first author's model)";
-  parameter Real b_w(unit="N.m.s/rad", min=0) = 0.01 "Wheel bearing damping (first author's model)";
-  parameter Real g_n(unit="m/s2") = 9.81 "Gravitational acceleration";
-  parameter Real mu_pad(unit="1", min=0) = 0.35 "Pad-to-disc friction coefficient (first author's mu_cal)";
-  parameter Real r_disc(unit="m", min=0) = 0.11 "Effective friction radius of the disc (estimate, low confidence)";
-  parameter Real v_start(unit="m/s") = 20 "Initial vehicle speed (wheel rolling without slip)";
+  parameter BrakeByWire.Units.Mass M(min=0) = 400 "Quarter-car mass (first author's model)";
+  parameter BrakeByWire.Units.MomentOfInertia J_y(min=0) = 1.17 "Wheel inertia (first author's model)";
+  parameter BrakeByWire.Units.Length R_eff(min=0) = 0.3 "Wheel effective radius (first author's model)";
+  parameter BrakeByWire.Units.RotationalDampingConstant b_w(min=0) = 0.01 "Wheel bearing damping (first author's model)";
+  parameter BrakeByWire.Units.Acceleration g_n = 9.81 "Gravitational acceleration";
+  parameter BrakeByWire.Units.DimensionlessRatio mu_pad(min=0) = 0.35 "Pad-to-disc friction coefficient (first author's mu_cal)";
+  parameter BrakeByWire.Units.Length r_disc(min=0) = 0.11 "Effective friction radius of the disc (estimate, low confidence)";
+  parameter BrakeByWire.Units.Velocity v_start = 20 "Initial vehicle speed (wheel rolling without slip)";
 
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Clamp force from the actuator"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
@@ -35,6 +35,13 @@ model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt t
   BrakeByWire.BondGraph.Elements.I mass(i=M, p_start=M*v_start) "Quarter-car mass M"
     annotation (Placement(transformation(extent={{60,-10},{80,10}})));
 equation
+  assert(M > 0, "OneWheel: M (quarter-car mass) must be positive");
+  assert(J_y > 0, "OneWheel: J_y (wheel inertia) must be positive");
+  assert(R_eff > 0, "OneWheel: R_eff (wheel radius) must be positive");
+  assert(b_w >= 0, "OneWheel: b_w (bearing damping) must be zero or positive");
+  assert(g_n > 0, "OneWheel: g_n (gravitational acceleration) must be positive");
+  assert(mu_pad >= 0, "OneWheel: mu_pad (pad friction coefficient) must be zero or positive");
+  assert(r_disc > 0, "OneWheel: r_disc (disc friction radius) must be positive");
   connect(F_cl, brake.F_cl);
   connect(wheel.portsOut[1], wheelInertia.port);
   connect(wheel.portsOut[2], bearing.port);

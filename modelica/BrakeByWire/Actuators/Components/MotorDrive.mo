@@ -1,19 +1,19 @@
 within BrakeByWire.Actuators.Components;
 model MotorDrive "DC motor and drive train with LuGre friction and screw, as a bond graph (shared by EMB and EWB)"
-  parameter Real L_m(unit="H") "Motor inductance";
-  parameter Real R_m(unit="Ohm") "Motor resistance";
-  parameter Real J_m(unit="kg.m2") "Moment of inertia of motor, gears and screw";
-  parameter Real D_m(unit="N.m.s/rad") "Viscous friction of the drive train";
-  parameter Real N(unit="m/rad") "Force-side gear ratio N_s*N_p: linear speed per motor speed";
-  parameter Real K_t(unit="N.m/A") "Motor torque and back-EMF constant";
-  parameter Real sigma_0(unit="N.m/rad") "LuGre bristle stiffness";
-  parameter Real sigma_1(unit="N.m.s/rad") "LuGre bristle damping";
-  parameter Real sigma_2(unit="N.m.s/rad") "LuGre viscous coefficient";
-  parameter Real omega_s(unit="rad/s") "LuGre Stribeck speed";
-  parameter Real j(unit="1") "LuGre Stribeck shape exponent";
-  parameter Real C(unit="N.m") "Coulomb torque at no load (Eq 10d)";
-  parameter Real G(unit="N.m/N") "Coulomb and static torque per clamp force (Eq 10d)";
-  parameter Real tau_s(unit="N.m") "Static friction torque at no load";
+  parameter BrakeByWire.Units.Inductance L_m "Motor inductance";
+  parameter BrakeByWire.Units.Resistance R_m "Motor resistance";
+  parameter BrakeByWire.Units.MomentOfInertia J_m "Moment of inertia of motor, gears and screw";
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m "Viscous friction of the drive train";
+  parameter BrakeByWire.Units.LeadPerAngle N "Force-side gear ratio N_s*N_p: linear speed per motor speed";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t "Motor torque and back-EMF constant";
+  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0 "LuGre bristle stiffness";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1 "LuGre bristle damping";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2 "LuGre viscous coefficient";
+  parameter BrakeByWire.Units.AngularVelocity omega_s "LuGre Stribeck speed";
+  parameter BrakeByWire.Units.DimensionlessRatio j "LuGre Stribeck shape exponent";
+  parameter BrakeByWire.Units.Torque C "Coulomb torque at no load (Eq 10d)";
+  parameter BrakeByWire.Units.TorquePerForce G "Coulomb and static torque per clamp force (Eq 10d)";
+  parameter BrakeByWire.Units.Torque tau_s "Static friction torque at no load";
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
@@ -44,10 +44,10 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
   BrakeByWire.BondGraph.Elements.TF screw(m=N) "Gear and screw"
     annotation (Placement(transformation(extent={{50,-10},{70,10}})));
 
-  Real I_m(unit="A") = circuit.f "Motor current";
-  Real omega_m(unit="rad/s") = shaft.f "Motor speed";
-  Real P_loss(unit="W") = winding.lossPower + viscous.lossPower + friction.lossPower "Power dissipated in the drive";
-  Real E_stored(unit="J") = inductance.energy + inertia.energy + friction.energy "Energy stored in the drive";
+  BrakeByWire.Units.Current I_m = circuit.f "Motor current";
+  BrakeByWire.Units.AngularVelocity omega_m = shaft.f "Motor speed";
+  BrakeByWire.Units.Power P_loss = winding.lossPower + viscous.lossPower + friction.lossPower "Power dissipated in the drive";
+  BrakeByWire.Units.Energy E_stored = inductance.energy + inertia.energy + friction.energy "Energy stored in the drive";
 equation
   connect(V_in, supply.u);
   connect(F_n, friction.F_n);

@@ -1,12 +1,12 @@
 within BrakeByWire.BondGraph.Nonlinear;
 model ContactStiffness "One-sided C element: e = k*max(x - x_0, 0) (caliper with clearance)"
   extends BrakeByWire.Interfaces.OnePort;
-  parameter Real k(unit="N/m", min=0) "Contact stiffness";
-  parameter Real x_0(unit="m", min=0) = 0 "Clearance before contact";
-  parameter Real x_start(unit="m") = 0 "Initial displacement";
-  Real x(unit="m", start=x_start, fixed=true) "Displacement, the time integral of the flow";
-  Real F(unit="N") "Contact force (the port effort)";
-  Real energy(unit="J") "Stored elastic energy";
+  parameter BrakeByWire.Units.TranslationalSpringConstant k(min=0) "Contact stiffness";
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Clearance before contact";
+  parameter BrakeByWire.Units.Length x_start = 0 "Initial displacement";
+  BrakeByWire.Units.Length x(start=x_start, fixed=true) "Displacement, the time integral of the flow";
+  BrakeByWire.Units.Force F "Contact force (the port effort)";
+  BrakeByWire.Units.Energy energy "Stored elastic energy";
 equation
   der(x) = f;
   F = k*max(x - x_0, 0);

@@ -1,24 +1,24 @@
 within BrakeByWire.BondGraph.Nonlinear;
 model LuGreFriction "LuGre friction (Eq 10) on a rotational 1-junction, with load-dependent Coulomb and static levels"
   extends BrakeByWire.Interfaces.OnePort;
-  parameter Real sigma_0(unit="N.m/rad", min=0) "Bristle stiffness";
-  parameter Real sigma_1(unit="N.m.s/rad", min=0) "Bristle damping";
-  parameter Real sigma_2(unit="N.m.s/rad", min=0) "Viscous friction coefficient";
-  parameter Real omega_s(unit="rad/s", min=0) "Stribeck speed";
-  parameter Real j(unit="1", min=0) "Stribeck shape exponent";
-  parameter Real C(unit="N.m", min=0) "Coulomb friction torque at no load (Eq 10d)";
-  parameter Real G(unit="N.m/N", min=0) "Growth of the Coulomb and static torques with the clamp force (Eq 10d)";
-  parameter Real tau_s(unit="N.m", min=0) "Static friction torque at no load";
+  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) "Bristle stiffness";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) "Bristle damping";
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) "Viscous friction coefficient";
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) "Stribeck speed";
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) "Stribeck shape exponent";
+  parameter BrakeByWire.Units.Torque C(min=0) "Coulomb friction torque at no load (Eq 10d)";
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) "Growth of the Coulomb and static torques with the clamp force (Eq 10d)";
+  parameter BrakeByWire.Units.Torque tau_s(min=0) "Static friction torque at no load";
   BrakeByWire.Interfaces.RealInput F_n(unit="N") "Clamp force that loads the gear train"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
-  Real omega(unit="rad/s") "Sliding speed (the port flow)";
-  Real tau_f(unit="N.m") "Friction torque (the port effort)";
-  Real tau_c(unit="N.m") "Coulomb level";
-  Real g(unit="N.m") "Stribeck curve g(omega)";
-  Real z(unit="rad", start=0, fixed=true) "Bristle deflection";
-  Real dz(unit="rad/s") "Bristle deflection rate";
-  Real energy(unit="J") "Elastic energy stored in the bristles";
-  Real lossPower(unit="W") "Dissipated power: friction power less the rate of bristle energy";
+  BrakeByWire.Units.AngularVelocity omega "Sliding speed (the port flow)";
+  BrakeByWire.Units.Torque tau_f "Friction torque (the port effort)";
+  BrakeByWire.Units.Torque tau_c "Coulomb level";
+  BrakeByWire.Units.Torque g "Stribeck curve g(omega)";
+  BrakeByWire.Units.Angle z(start=0, fixed=true) "Bristle deflection";
+  BrakeByWire.Units.AngularVelocity dz "Bristle deflection rate";
+  BrakeByWire.Units.Energy energy "Elastic energy stored in the bristles";
+  BrakeByWire.Units.Power lossPower "Dissipated power: friction power less the rate of bristle energy";
 equation
   omega = f;
   tau_f = e;

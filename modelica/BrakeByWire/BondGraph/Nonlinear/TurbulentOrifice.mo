@@ -1,15 +1,15 @@
 within BrakeByWire.BondGraph.Nonlinear;
 model TurbulentOrifice "Modulated turbulent orifice (R element): Q = C_d S u sign(dp) sqrt(2|dp|/rho), smooth near dp = 0"
   extends BrakeByWire.Interfaces.OnePort;
-  parameter Real C_d(unit="1", min=0) = 0.62 "Discharge coefficient";
-  parameter Real S(unit="m2", min=0) "Flow area when fully open";
-  parameter Real rho(unit="kg/m3", min=0) = 850 "Fluid density";
-  parameter Real dp_smooth(unit="Pa", min=0) = 1e3 "Pressure drop below which the law turns linear (numerical choice, 1e-4 of the MPa operating range)";
+  parameter BrakeByWire.Units.DimensionlessRatio C_d(min=0) = 0.62 "Discharge coefficient";
+  parameter BrakeByWire.Units.Area S(min=0) "Flow area when fully open";
+  parameter BrakeByWire.Units.Density rho(min=0) = 850 "Fluid density";
+  parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the law turns linear (numerical choice, 1e-4 of the MPa operating range)";
   BrakeByWire.Interfaces.RealInput u(unit="1", min=0, max=1) "Valve opening (duty ratio, 0 closed .. 1 fully open)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
-  Real dp(unit="Pa") "Pressure drop across the orifice (the port effort)";
-  Real Q(unit="m3/s") "Volume flow through the orifice (the port flow)";
-  Real lossPower(unit="W") "Dissipated power (Eq 25a/25b)";
+  BrakeByWire.Units.Pressure dp "Pressure drop across the orifice (the port effort)";
+  BrakeByWire.Units.VolumeFlowRate Q "Volume flow through the orifice (the port flow)";
+  BrakeByWire.Units.Power lossPower "Dissipated power (Eq 25a/25b)";
 equation
   dp = e;
   Q = f;

@@ -1,13 +1,14 @@
 within BrakeByWire.BondGraph.Nonlinear;
 model Wedge "Self-reinforcing wedge (Eqs 9e-9g): travel-to-normal transformer plus the pad friction the disc supplies"
   extends BrakeByWire.Interfaces.TwoPort;
-  parameter Real alpha(unit="rad", displayUnit="deg") "Wedge angle";
-  parameter Real mu_cal(unit="1", min=0) "Friction coefficient between pad and disc";
-  Real V_w(unit="m/s") "Wedge travel speed (flow into port_a)";
-  Real F_N(unit="N") "Normal (clamp) force on the pad (effort at port_b)";
-  Real F_B(unit="N") "Friction (braking) force between pad and disc, Eq 9g";
-  Real discPower(unit="W") "Power the rotating disc delivers into the wedge through pad friction";
+  parameter BrakeByWire.Units.Angle alpha "Wedge angle";
+  parameter BrakeByWire.Units.DimensionlessRatio mu_cal(min=0) "Friction coefficient between pad and disc";
+  BrakeByWire.Units.Velocity V_w "Wedge travel speed (flow into port_a)";
+  BrakeByWire.Units.Force F_N "Normal (clamp) force on the pad (effort at port_b)";
+  BrakeByWire.Units.Force F_B "Friction (braking) force between pad and disc, Eq 9g";
+  BrakeByWire.Units.Power discPower "Power the rotating disc delivers into the wedge through pad friction";
 equation
+  assert(alpha > 0 and alpha < 1.5707963267948966, "Wedge: the angle alpha must lie in (0, pi/2) rad");
   V_w = port_a.f;
   F_N = port_b.e;
   // Normal speed of the pad: the wedge climbs its incline.

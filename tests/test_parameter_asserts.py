@@ -1,0 +1,116 @@
+"""Parameter checks of the Modelica library (assert, as the MSL's Resistor, Limiter and StateSpace):
+a bad value fails at initialization with a message naming the parameter, in the FMUs of the
+embedded back end and in rumoca's simulator; the Table 1 bounds they check are orchestrator.parameters'."""
+
+from __future__ import annotations
+
+import re
+from ctypes import byref
+from pathlib import Path
+
+import pytest
+import rumoca
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
+    fmi2CallbackFreeMemoryTYPE, calloc, free
+from fmpy.logging import addLoggerProxy
+
+from orchestrator import modelica
+from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.parameters import BOUND_SLACK, parameter_set, parameters
+
+ACTUATORS = ("EHB", "EMB", "EWB")
+
+
+@pytest.fixture(scope="module")
+def actuator_fmus(tmp_path_factory) -> dict[str, Path]:
+    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+
+
+def initialize(fmu: Path, values: dict[str, float]) -> tuple[bool, list[str]]:
+    """(initialization succeeded, error messages the FMU logged) for ``values`` set before initialization."""
+    description = read_model_description(str(fmu))
+    references = {v.name: v.valueReference for v in description.modelVariables}
+    logged: list[str] = []
+
+    def logger(environment, instance, status, category, message):
+        logged.append(message.decode())
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(callbacks))  # formats the message's printf arguments before the Python logger
+    slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)),
+                      modelIdentifier=description.coSimulation.modelIdentifier, instanceName="check")
+    slave.instantiate(callbacks=callbacks)
+    try:
+        slave.setupExperiment(startTime=0.0)
+        slave.setReal([references[n] for n in values], [float(v) for v in values.values()])
+        slave.enterInitializationMode()
+        try:
+            slave.exitInitializationMode()
+        except FMICallException:
+            return False, logged
+        slave.terminate()
+        return True, logged
+    finally:
+        slave.freeInstance()
+
+
+@pytest.mark.parametrize("actuator", ACTUATORS)
+def test_every_table1_parameter_out_of_bounds_fails_initialization_naming_it(actuator_fmus, actuator):
+    for p in parameters(actuator).values():
+        if not p.optimized:
+            continue
+        for bad in (p.lower * (1 - 1e-6), p.upper * (1 + 1e-6)):
+            ok, logged = initialize(actuator_fmus[actuator], {p.name: bad})
+            assert not ok, f"{actuator}.{p.name} = {bad:g} initialized"
+            assert any(f"{actuator}: {p.name} (" in m and "Table 1's bounds" in m for m in logged), logged
+
+
+@pytest.mark.parametrize("actuator", ACTUATORS)
+def test_table1_sets_and_the_corners_of_the_box_initialize(actuator_fmus, actuator):
+    for name in ("initial", "paper_tf", "paper_nl"):
+        assert initialize(actuator_fmus[actuator], parameter_set(actuator, name))[0], name
+    # The optimizer's log-scaled box reaches its corners up to rounding: the slack of check_values.
+    table = [p for p in parameters(actuator).values() if p.optimized]
+    for corner in ({p.name: p.lower * (1 - BOUND_SLACK / 2) for p in table},
+                   {p.name: p.upper * (1 + BOUND_SLACK / 2) for p in table}):
+        ok, logged = initialize(actuator_fmus[actuator], corner)
+        assert ok, logged
+
+
+@pytest.mark.parametrize("actuator, name, bad", [("EHB", "P_in", -1e6), ("EHB", "rho", 0.0), ("EMB", "sigma_0", -1.0),
+                                                 ("EMB", "x_0", -1e-4), ("EWB", "K_ax", -1.0), ("EWB", "omega_s", 0.0)])
+def test_a_non_physical_value_fails_initialization_naming_it(actuator_fmus, actuator, name, bad):
+    ok, logged = initialize(actuator_fmus[actuator], {name: bad})
+    assert not ok
+    assert any(f"{actuator}: {name} (" in m for m in logged), logged
+
+
+def test_modelica_bounds_are_those_of_orchestrator_parameters():
+    """The asserted Table 1 bounds, read from the Modelica source, equal parameters.py's."""
+    check = re.compile(r"assert\((\w+) >= ([\d.e+-/]+)\*\(1 - boundSlack\) and \1 <= ([\d.e+-/]+)\*\(1 \+ boundSlack\)")
+    slack = re.compile(r"constant Real boundSlack = ([\d.e+-]+)")
+    for actuator in ACTUATORS:
+        text = modelica.class_file(f"BrakeByWire.Actuators.{actuator}").read_text()
+        asserted = {name: (eval(lo), eval(hi)) for name, lo, hi in check.findall(text)}  # literals and 6/266
+        expected = {p.name: (p.lower, p.upper) for p in parameters(actuator).values() if p.optimized}
+        assert asserted.keys() == expected.keys(), actuator
+        for name, (lo, hi) in expected.items():
+            assert asserted[name] == pytest.approx((lo, hi), rel=1e-15), f"{actuator}.{name}"
+        assert float(slack.search(text).group(1)) == BOUND_SLACK
+
+
+def test_rumoca_stops_a_bad_parameter_at_initialization(tmp_path):
+    package = tmp_path / "BadParameter"
+    package.mkdir()
+    (package / "package.mo").write_text(
+        'package BadParameter\n  model EMBWithTooLargeInductance\n'
+        '    extends BrakeByWire.Examples.EMBVoltageSteps(emb(L_m = 0.1));\n  end EMBWithTooLargeInductance;\nend BadParameter;\n')
+    session = rumoca.Session(roots=[str(modelica.MODELICA_ROOT), str(tmp_path)])
+    model = session.load(str(package / "package.mo"), model="BadParameter.EMBWithTooLargeInductance")
+    with pytest.raises(rumoca.SimulationError, match=r"EMB: L_m \(motor inductance\) must lie within Table 1's bounds"):
+        model.simulate((0.0, 0.01), config=rumoca.SimConfig(solver="bdf", dt=1e-3))
