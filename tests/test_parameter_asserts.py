@@ -5,16 +5,13 @@ embedded back end and in rumoca's simulator; the Table 1 bounds they check are o
 from __future__ import annotations
 
 import re
-from ctypes import byref
 from pathlib import Path
 
 import pytest
 import rumoca
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
-    fmi2CallbackFreeMemoryTYPE, calloc, free
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
 from orchestrator import modelica
 from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
@@ -28,23 +25,18 @@ def actuator_fmus(tmp_path_factory) -> dict[str, Path]:
     return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
 
 
-def initialize(fmu: Path, values: dict[str, float]) -> tuple[bool, list[str]]:
-    """(initialization succeeded, error messages the FMU logged) for ``values`` set before initialization."""
+def initialize(fmu: Path, values: dict[str, float], capsys) -> tuple[bool, str]:
+    """(initialization succeeded, what the FMU logged) for ``values`` set before initialization.
+
+    FMPy's default logger prints the FMU's messages (their printf arguments formatted by its native
+    proxy); capsys collects them.
+    """
     description = read_model_description(str(fmu))
     references = {v.name: v.valueReference for v in description.modelVariables}
-    logged: list[str] = []
-
-    def logger(environment, instance, status, category, message):
-        logged.append(message.decode())
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(callbacks))  # formats the message's printf arguments before the Python logger
     slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)),
                       modelIdentifier=description.coSimulation.modelIdentifier, instanceName="check")
-    slave.instantiate(callbacks=callbacks)
+    slave.instantiate()
+    capsys.readouterr()
     try:
         slave.setupExperiment(startTime=0.0)
         slave.setReal([references[n] for n in values], [float(v) for v in values.values()])
@@ -52,42 +44,42 @@ def initialize(fmu: Path, values: dict[str, float]) -> tuple[bool, list[str]]:
         try:
             slave.exitInitializationMode()
         except FMICallException:
-            return False, logged
+            return False, capsys.readouterr().out
         slave.terminate()
-        return True, logged
+        return True, capsys.readouterr().out
     finally:
         slave.freeInstance()
 
 
 @pytest.mark.parametrize("actuator", ACTUATORS)
-def test_every_table1_parameter_out_of_bounds_fails_initialization_naming_it(actuator_fmus, actuator):
+def test_every_table1_parameter_out_of_bounds_fails_initialization_naming_it(actuator_fmus, actuator, capsys):
     for p in parameters(actuator).values():
         if not p.optimized:
             continue
         for bad in (p.lower * (1 - 1e-6), p.upper * (1 + 1e-6)):
-            ok, logged = initialize(actuator_fmus[actuator], {p.name: bad})
+            ok, logged = initialize(actuator_fmus[actuator], {p.name: bad}, capsys)
             assert not ok, f"{actuator}.{p.name} = {bad:g} initialized"
-            assert any(f"{actuator}: {p.name} (" in m and "Table 1's bounds" in m for m in logged), logged
+            assert f"{actuator}: {p.name} (" in logged and "Table 1's bounds" in logged, logged
 
 
 @pytest.mark.parametrize("actuator", ACTUATORS)
-def test_table1_sets_and_the_corners_of_the_box_initialize(actuator_fmus, actuator):
+def test_table1_sets_and_the_corners_of_the_box_initialize(actuator_fmus, actuator, capsys):
     for name in ("initial", "paper_tf", "paper_nl"):
-        assert initialize(actuator_fmus[actuator], parameter_set(actuator, name))[0], name
+        assert initialize(actuator_fmus[actuator], parameter_set(actuator, name), capsys)[0], name
     # The optimizer's log-scaled box reaches its corners up to rounding: the slack of check_values.
     table = [p for p in parameters(actuator).values() if p.optimized]
     for corner in ({p.name: p.lower * (1 - BOUND_SLACK / 2) for p in table},
                    {p.name: p.upper * (1 + BOUND_SLACK / 2) for p in table}):
-        ok, logged = initialize(actuator_fmus[actuator], corner)
+        ok, logged = initialize(actuator_fmus[actuator], corner, capsys)
         assert ok, logged
 
 
 @pytest.mark.parametrize("actuator, name, bad", [("EHB", "P_in", -1e6), ("EHB", "rho", 0.0), ("EMB", "sigma_0", -1.0),
                                                  ("EMB", "x_0", -1e-4), ("EWB", "K_ax", -1.0), ("EWB", "omega_s", 0.0)])
-def test_a_non_physical_value_fails_initialization_naming_it(actuator_fmus, actuator, name, bad):
-    ok, logged = initialize(actuator_fmus[actuator], {name: bad})
+def test_a_non_physical_value_fails_initialization_naming_it(actuator_fmus, actuator, name, bad, capsys):
+    ok, logged = initialize(actuator_fmus[actuator], {name: bad}, capsys)
     assert not ok
-    assert any(f"{actuator}: {name} (" in m for m in logged), logged
+    assert f"{actuator}: {name} (" in logged, logged
 
 
 def test_modelica_bounds_are_those_of_orchestrator_parameters():

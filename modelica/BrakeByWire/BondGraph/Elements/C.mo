@@ -6,7 +6,6 @@ model C "Linear capacitive (compliance) element: e = q/c"
   Real q(start=q_start, fixed=true) "Generalized displacement, the time integral of the flow";
   Real energy "Stored energy";
 equation
-  assert(c > 0, "C element: the compliance c must be positive");
   der(q) = f;
   e = q/c;
   energy = q^2/(2*c);

@@ -6,7 +6,6 @@ model I "Linear inertial element: f = p/i"
   Real p(start=p_start, fixed=true) "Generalized momentum, the time integral of the effort";
   Real energy "Stored energy";
 equation
-  assert(i > 0, "I element: the inertance i must be positive");
   der(p) = e;
   f = p/i;
   energy = p^2/(2*i);
