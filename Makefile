@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test fmus optimize figures bench soak clean distclean venv system-packages
+.PHONY: all test fmus optimize figures bench soak clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -18,25 +18,35 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 # The tests use the FMUs `make fmus` writes (the fast closed loop and the optimization run on them).
-test: $(STAMP) system-packages fmus
+test: $(STAMP) system-packages test-packages fmus
 	$(PY) -m pytest
 
-# Debian packages the FMU build links: SUNDIALS CVODE (static archives) for the Co-Simulation
-# integrator. Installed only when missing; CI runs as root on a fresh machine.
-SYSTEM_PACKAGES := libsundials-dev
-
-system-packages:
-	@missing=$$(for p in $(SYSTEM_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+# Debian packages, installed only when missing (CI runs as root on a fresh machine): the mingw-w64
+# cross compiler for the win64 binaries (CVODE is compiled from orchestrator/fmubuild/sundials);
+# for the tests also wine (they run the win64 DLLs) and CMake (they build FMUs from sources/).
+SYSTEM_PACKAGES = $(if $(findstring win64,$(PLATFORMS)),gcc-mingw-w64-x86-64-win32)
+TEST_PACKAGES := wine64 gcc-mingw-w64-x86-64-win32 cmake
+define install_missing
+	@missing=$$(for p in $(1); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 		echo "installing Debian packages: $$missing"; \
-		apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
+		apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
 	fi
+endef
+
+system-packages:
+	$(call install_missing,$(SYSTEM_PACKAGES))
+
+test-packages:
+	$(call install_missing,$(TEST_PACKAGES))
 
 # FMI 2.0 FMUs (ME + CS) of the actuators. COMPILER=auto uses OpenModelica when omc is installed
-# and the embedded back end otherwise; COMPILER=omc or COMPILER=embedded forces one.
+# and the embedded back end otherwise; COMPILER=omc or COMPILER=embedded forces one. PLATFORMS:
+# the embedded back end's binaries (linux64, win64; OpenModelica keeps its own platform handling).
 COMPILER ?= auto
+PLATFORMS ?= linux64,win64
 fmus: $(STAMP) system-packages
-	$(PY) -m orchestrator.fmubuild --compiler $(COMPILER)
+	$(PY) -m orchestrator.fmubuild --compiler $(COMPILER) --platforms $(PLATFORMS)
 
 # Figures 6 and 8-13 and results/closed_loop.csv for Table 1's parameter sets.
 figures: $(STAMP)

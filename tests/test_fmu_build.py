@@ -13,7 +13,7 @@ import pytest
 from orchestrator.fmubuild.build import Target, build_all, choose_compiler
 from orchestrator.fmubuild.errors import BuildError
 from orchestrator.fmubuild.omc import build_script, build_with_omc, find_omc
-from orchestrator.fmubuild.package import FMI_HEADERS_DIR, RUNTIME_DIR, RUNTIME_SOURCES
+from orchestrator.fmubuild.sources import RUNTIME_SOURCES
 
 MODELS = Path(__file__).parent / "models"
 REPOSITORY = Path(__file__).parents[1]
@@ -94,10 +94,10 @@ def test_generated_c_compiles_without_warnings_under_strict_flags(tmp_path):
                Target("MassSpringDamper", "FmuTests.MassSpringDamper")]
     assert {o.status for o in build_all(targets, library, output, "embedded")} == {"built"}
     for target in targets:
+        sources = output / ".build" / target.name / "sources"   # the FMU's sources/, as packed
         command = ["gcc", "-fsyntax-only", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wconversion",
-                   f"-I{RUNTIME_DIR}", f"-I{FMI_HEADERS_DIR}", str(output / ".build" / target.name / "model.c"),
-                   *(str(RUNTIME_DIR / name) for name in RUNTIME_SOURCES)]
-        result = subprocess.run(command, capture_output=True, text=True)
+                   "-I.", f"{target.name}.c", *RUNTIME_SOURCES]
+        result = subprocess.run(command, capture_output=True, text=True, cwd=sources)
         assert result.returncode == 0 and result.stderr == "", result.stderr
 
 
@@ -107,9 +107,9 @@ def test_builds_are_reproducible_across_processes(tmp_path):
     for seed in ("1", "2"):
         output = tmp_path / seed
         result = _cli("--compiler", "embedded", "--output", str(output), "EHB=BrakeByWire.Actuators.EHB",
-                      env={**os.environ, "PYTHONHASHSEED": seed})
+                      env={**os.environ, "PYTHONHASHSEED": seed, "SOURCE_DATE_EPOCH": "1700000000"})
         assert result.returncode == 0, result.stderr
-        generated.append(((output / ".build" / "EHB" / "model.c").read_text(),
+        generated.append(((output / ".build" / "EHB" / "sources" / "EHB.c").read_text(),
                           zipfile.ZipFile(output / "EHB.fmu").read("modelDescription.xml")))
     assert generated[0] == generated[1]
 

@@ -1,4 +1,5 @@
-"""Command line: python -m orchestrator.fmubuild [--compiler auto|embedded|omc] [NAME=Class ...]
+"""Command line: python -m orchestrator.fmubuild [--compiler auto|embedded|omc] [--platforms linux64,win64]
+[NAME=Class ...]
 
 Without targets it builds the FMUs of ``make fmus``: the actuators, their controllers and the
 reference source. Exit status 1 when any FMU failed to build (the message names the class and, where
@@ -12,6 +13,7 @@ from pathlib import Path
 
 from .build import ACTUATOR_LIBRARY, COMPILERS, DEFAULT_TARGETS, REPOSITORY, Target, build_all
 from .errors import BuildError
+from .platforms import DEFAULT_PLATFORMS, parse_platforms
 
 
 def _target(text: str) -> Target:
@@ -29,6 +31,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="NAME=Modelica.Class pairs (default: the actuators, controllers and reference)")
     parser.add_argument("--compiler", default="auto", choices=COMPILERS,
                         help="auto: OpenModelica when installed, else the embedded back end")
+    parser.add_argument("--platforms", default=",".join(p.name for p in DEFAULT_PLATFORMS),
+                        help="comma-separated FMI 2.0 platforms of the embedded back end's binaries "
+                             "(linux64, win64; default both)")
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
                         help="Modelica package directory (holding package.mo)")
     parser.add_argument("--output", type=Path, default=REPOSITORY / "fmus", help="directory for the .fmu files")
@@ -38,7 +43,13 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 2
     try:
-        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler)
+        platforms = parse_platforms(args.platforms)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    try:
+        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler,
+                             platforms)
     except BuildError as error:
         print(f"error: {error}", file=sys.stderr)
         return 1

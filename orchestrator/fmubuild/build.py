@@ -18,8 +18,8 @@ from .embedded import compile_and_pack, generate_sources
 from .errors import BuildError
 from .frontend import load_flat_model
 from .omc import build_with_omc, find_omc
-from . import package
-from .package import RUNTIME_DIR
+from .platforms import DEFAULT_PLATFORMS, Platform, check_toolchains
+from .sources import RUNTIME_DIR, SUNDIALS_DIR
 
 BACKEND_DIR = Path(__file__).parent
 REPOSITORY = BACKEND_DIR.parents[1]
@@ -102,13 +102,26 @@ def _write_stamp(path: Path, stamp: dict[str, str]) -> None:
     os.replace(partial, path)
 
 
-def build_target(target: Target, library: Path, output_dir: Path, compiler: str) -> Outcome:
-    """Build one FMU if needed. ``library`` is the package directory (holding package.mo)."""
+def _binary_inputs() -> list[Path]:
+    """What goes into an FMU besides the generated sources: runtime, CVODE, packaging, documentation."""
+    packaging = [BACKEND_DIR / name for name in ("package.py", "platforms.py", "sources.py", "documentation.py",
+                                                 "metadata.py", "glibc_symbols.h")]
+    return ([p for p in RUNTIME_DIR.iterdir() if p.suffix in (".c", ".h")]
+            + [p for p in SUNDIALS_DIR.rglob("*") if p.is_file()] + packaging
+            + [REPOSITORY / "orchestrator" / "parameters.py", REPOSITORY / "pyproject.toml"])
+
+
+def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
+                 platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> Outcome:
+    """Build one FMU if needed. ``library`` is the package directory (holding package.mo); ``platforms``
+    are the binaries of the embedded back end (OpenModelica chooses its own)."""
     started = time.monotonic()
     destination = output_dir / f"{target.name}.fmu"
     stamp_path = output_dir / ".build" / f"{target.name}.json"
     stamp = _read_stamp(stamp_path)
-    inputs = _digest(_input_files(library), f"{target.class_name}|{compiler}")
+    platform_names = ",".join(p.name for p in platforms)
+    inputs = _digest(_input_files(library) + _binary_inputs(),
+                     f"{target.class_name}|{compiler}|{platform_names if compiler == 'embedded' else ''}")
     if destination.is_file() and stamp.get("inputs") == inputs:
         return Outcome(target, "up to date", time.monotonic() - started)
     package_file = library / "package.mo"
@@ -118,37 +131,39 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str)
         return Outcome(target, "built", time.monotonic() - started, "OpenModelica")
     flat = load_flat_model(package_file, target.class_name, library.parent)
     model_c, description, n_loops = generate_sources(flat, target.name)
-    # What goes into the binary besides the generated sources: the runtime and the compile command.
-    binary_inputs = [p for p in RUNTIME_DIR.iterdir() if p.suffix in (".c", ".h")] + [Path(package.__file__)]
-    generated = _digest(binary_inputs, model_c + description.decode())
+    generated = _digest(_binary_inputs(), model_c + description.decode() + platform_names)
     detail = (f"states {len(flat.states)}, event indicators {len(flat.relations.relations)}, "
               f"algebraic loops {n_loops}")
     if destination.is_file() and stamp.get("generated") == generated:
         _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
         return Outcome(target, "unchanged", time.monotonic() - started, detail)
     compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
-                     destination)
+                     destination, platforms)
     _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
     return Outcome(target, "built", time.monotonic() - started, detail)
 
 
-def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str) -> list[Outcome]:
-    """Build every target; a failing one is reported and the others still built."""
+def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str,
+              platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> list[Outcome]:
+    """Build every target; a failing one is reported and the others still built. BuildError before any
+    work when the compiler or a platform's toolchain is missing."""
     compiler = choose_compiler(requested_compiler)
+    if compiler == "embedded":
+        check_toolchains(platforms)
     outcomes = []
     for target in targets:
         started = time.monotonic()
         try:
-            outcomes.append(build_target(target, library, output_dir, compiler))
+            outcomes.append(build_target(target, library, output_dir, compiler, platforms))
         except BuildError as error:
             outcomes.append(Outcome(target, "failed", time.monotonic() - started, str(error)))
     return outcomes
 
 
-def build_fmus(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str = "embedded"
-               ) -> dict[str, Path]:
+def build_fmus(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str = "embedded",
+               platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> dict[str, Path]:
     """Build every target and return name -> FMU path; BuildError listing every failure."""
-    outcomes = build_all(targets, library, output_dir, requested_compiler)
+    outcomes = build_all(targets, library, output_dir, requested_compiler, platforms)
     failed = [o.detail for o in outcomes if o.status == "failed"]
     if failed:
         raise BuildError(str(library), "some FMUs failed to build:\n" + "\n".join(failed))

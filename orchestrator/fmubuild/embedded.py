@@ -2,14 +2,19 @@
 from __future__ import annotations
 
 import hashlib
+import shutil
 import uuid
 from pathlib import Path
 
 from .codegen import generate_model_c
+from .documentation import index_html
 from .frontend import FlatModel
 from .layout import make_layout
+from .metadata import generation_time, stamp_generation_time
 from .model_description import model_description_xml
-from .package import compile_shared_library, write_fmu
+from .package import compile_binary, write_fmu
+from .platforms import Platform
+from .sources import stage_sources
 from .solve import Loop, solve_blocks
 from .structure import sort_equations
 
@@ -33,11 +38,17 @@ def generate_sources(flat: FlatModel, model_identifier: str) -> tuple[str, bytes
 
 
 def compile_and_pack(model_c: str, description: bytes, model_identifier: str, class_name: str,
-                     build_dir: Path, destination: Path) -> None:
-    """Write model.c into ``build_dir``, compile it with the runtime and pack ``destination``."""
-    build_dir.mkdir(parents=True, exist_ok=True)
-    source = build_dir / "model.c"
-    source.write_text(model_c)
-    library = build_dir / f"{model_identifier}.so"
-    compile_shared_library(source, library, class_name)
-    write_fmu(destination, model_identifier, description, library)
+                     build_dir: Path, destination: Path, platforms: tuple[Platform, ...]) -> None:
+    """Stage sources/ in ``build_dir``, compile it for each platform and pack ``destination``."""
+    sources_dir = build_dir / "sources"
+    if sources_dir.exists():
+        shutil.rmtree(sources_dir)
+    stage_sources(sources_dir, model_identifier, model_c)
+    binaries = {}
+    for platform in platforms:
+        library = build_dir / platform.name / f"{model_identifier}{platform.extension}"
+        library.parent.mkdir(parents=True, exist_ok=True)
+        compile_binary(platform, sources_dir, model_identifier, library, class_name)
+        binaries[platform.name] = library
+    stamped = stamp_generation_time(description, generation_time())
+    write_fmu(destination, stamped, binaries, sources_dir, index_html(stamped, [p.name for p in platforms]))

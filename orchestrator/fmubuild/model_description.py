@@ -15,6 +15,8 @@ from .frontend import FlatModel
 from .layout import Layout, Slot
 from .structure import SortedModel
 from .errors import BuildError
+from .metadata import attributes as metadata_attributes
+from .sources import source_files
 from .units import BASE_NAMES, base_unit
 
 
@@ -38,6 +40,7 @@ def model_description_xml(model: FlatModel, layout: Layout, sorted_model: Sorted
         "modelName": model.class_name,
         "guid": guid,
         "description": model.description or model.class_name,
+        **metadata_attributes(),
         "generationTool": f"BrakeByWire orchestrator.fmubuild (rumoca {rumoca.version()} front end)",
         "variableNamingConvention": "structured",
         "numberOfEventIndicators": str(len(model.relations.relations)),
@@ -48,6 +51,10 @@ def model_description_xml(model: FlatModel, layout: Layout, sorted_model: Sorted
     ET.SubElement(root, "ModelExchange", common)
     ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true",
                                          "canInterpolateInputs": "false", "maxOutputDerivativeOrder": "0"})
+    for interface in (*root.iter("ModelExchange"), *root.iter("CoSimulation")):
+        files = ET.SubElement(interface, "SourceFiles")
+        for name in source_files(model_identifier):
+            ET.SubElement(files, "File", {"name": name})
     units = sorted({s.unit for s in layout.slots if s.unit})
     if units:
         definitions = ET.SubElement(root, "UnitDefinitions")

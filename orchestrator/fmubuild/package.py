@@ -1,63 +1,113 @@
-"""Compile the generated model with the shared runtime and pack the FMU archive.
+"""Compile an FMU's staged sources/ for each platform and pack the FMU archive.
 
-The shared library links SUNDIALS CVODE statically (Debian's libsundials-dev ships PIC static
-archives), so the FMU needs nothing but libc and libm at run time; only the fmi2* functions are
-exported. The archive is written beside its destination and renamed into place, so an FMU in
-fmus/ is always complete.
+Everything is compiled from the sources/ tree the FMU ships (``sources.stage_sources``), with that
+tree as the only include directory, so the shipped sources are exactly what was compiled. The
+SUNDIALS files are the same for every model: they are compiled once per platform and digest (of
+the files, the compiler and its flags) into a static archive in ``SUNDIALS_CACHE`` (build/ of the
+repository, which ``make clean`` removes), which each model's shared library links; only the
+fmi2* functions are exported. The FMU is written beside
+its destination and renamed into place, so an FMU in fmus/ is always complete.
 """
 from __future__ import annotations
 
+import functools
+import hashlib
 import os
 import shutil
 import subprocess
 import tempfile
 import zipfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import fmpy
-
 from .errors import BuildError
+from .platforms import GLIBC_SYMBOLS_HEADER, Platform
+from .sources import RUNTIME_SOURCES, SUNDIALS_DIR, SUNDIALS_NOTICES, SUNDIALS_SOURCES, model_source_name
 
-RUNTIME_DIR = Path(__file__).parent / "runtime"
-RUNTIME_SOURCES = ("fmi2_runtime.c", "cosim_cvode.c", "loop_solver.c", "samples.c")
-FMI_HEADERS_DIR = Path(fmpy.__file__).parent / "c-code"
-PLATFORM = "linux64"
+OPTIMIZATION = ("-O2", "-std=c99")
 WARNING_FLAGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror")
-SUNDIALS_LIBRARIES = ("sundials_cvode", "sundials_sunlinsoldense", "sundials_sunmatrixdense",
-                      "sundials_nvecserial", "sundials_generic")
-SUNDIALS_HEADER = Path("/usr/include/cvode/cvode.h")
+"""For the generated model and the runtime; the vendored SUNDIALS files compile with its own defaults."""
+SUNDIALS_CACHE = Path(__file__).parents[2] / "build" / "sundials"
+ZIP_DATE = (2020, 1, 1, 0, 0, 0)
+"""Date of every archive member, so that equal contents give equal FMU bytes."""
 
 
-def compile_shared_library(model_c: Path, output: Path, where: str) -> None:
-    """gcc model_c + runtime into ``output`` (.so); BuildError with the compiler's words on failure."""
-    if shutil.which("gcc") is None:
-        raise BuildError(where, "gcc is not installed", "install gcc (Debian package gcc)")
-    if not SUNDIALS_HEADER.exists():
-        raise BuildError(where, "SUNDIALS CVODE headers are missing",
-                         "run `make fmus` (it installs Debian's libsundials-dev) or apt-get install libsundials-dev")
-    command = ["gcc", "-shared", "-fPIC", "-O2", "-std=c99", "-fvisibility=hidden", *WARNING_FLAGS,
-               f"-I{RUNTIME_DIR}", f"-I{FMI_HEADERS_DIR}", "-o", str(output), str(model_c),
-               *(str(RUNTIME_DIR / name) for name in RUNTIME_SOURCES),
-               "-Wl,--exclude-libs,ALL", "-Wl,-Bstatic", *(f"-l{lib}" for lib in SUNDIALS_LIBRARIES),
-               "-Wl,-Bdynamic", "-lm"]
-    result = subprocess.run(command, capture_output=True, text=True)
+def _run(command: list[str], where: str, cwd: Path) -> None:
+    result = subprocess.run(command, capture_output=True, text=True, cwd=cwd)
     if result.returncode != 0:
-        raise BuildError(where, f"the C compiler failed:\n{result.stderr.strip()}",
+        raise BuildError(where, f"the C compiler failed:\n{' '.join(command)}\n{result.stderr.strip()}",
                          "this is a back-end bug unless the model uses an unsupported construct; report it")
 
 
-def write_fmu(destination: Path, model_identifier: str, model_description: bytes, shared_library: Path) -> None:
-    """Pack the FMU and move it to ``destination`` in one rename."""
+@functools.cache
+def _compiler_version(compiler: str) -> str:
+    return subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout
+
+
+def _sundials_archive(platform: Platform, sources_dir: Path, cache_dir: Path) -> Path:
+    """The static archive of the SUNDIALS files for ``platform``, compiled once per digest."""
+    hasher = hashlib.sha256(" ".join((_compiler_version(platform.compiler), *platform.compile_flags,
+                                      *OPTIMIZATION)).encode())
+    for name in SUNDIALS_SOURCES:
+        hasher.update(name.encode())
+    for path in sorted(p for p in SUNDIALS_DIR.rglob("*") if p.is_file()) + [GLIBC_SYMBOLS_HEADER]:
+        hasher.update(path.read_bytes())
+    archive = cache_dir / f"sundials-{platform.name}-{hasher.hexdigest()[:16]}.a"
+    if archive.is_file():
+        return archive
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    objects_dir = Path(tempfile.mkdtemp(prefix=f".sundials-{platform.name}-", dir=cache_dir))
+    try:
+        def compile_one(name: str) -> Path:
+            obj = objects_dir / (Path(name).stem + ".o")
+            _run([platform.compiler, "-c", *OPTIMIZATION, *platform.compile_flags, "-I.", "-o", str(obj), name],
+                 f"SUNDIALS for {platform.name}", sources_dir)
+            return obj
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            objects = list(pool.map(compile_one, SUNDIALS_SOURCES))
+        partial = objects_dir / archive.name
+        _run([platform.archiver, "rcs", str(partial), *map(str, objects)], f"SUNDIALS for {platform.name}",
+             sources_dir)
+        os.replace(partial, archive)
+    finally:
+        shutil.rmtree(objects_dir, ignore_errors=True)
+    return archive
+
+
+def compile_binary(platform: Platform, sources_dir: Path, model_identifier: str, output: Path, where: str) -> None:
+    """Compile the model and the runtime of ``sources_dir`` for ``platform`` and link them into ``output``."""
+    archive = _sundials_archive(platform, sources_dir, SUNDIALS_CACHE)
+    _run([platform.compiler, "-shared", *OPTIMIZATION, *platform.compile_flags, *WARNING_FLAGS, "-I.",
+          "-o", str(output), model_source_name(model_identifier), *RUNTIME_SOURCES, str(archive),
+          *platform.link_flags], where, sources_dir)
+
+
+def write_fmu(destination: Path, model_description: bytes, binaries: dict[str, Path], sources_dir: Path,
+              documentation: str) -> None:
+    """Pack the FMU (modelDescription.xml, binaries/<platform>/..., sources/, documentation/) and move
+    it to ``destination`` in one rename. ``binaries`` maps FMI platform names to shared libraries."""
     destination.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{destination.stem}-", suffix=".fmu.part", dir=destination.parent)
     os.close(handle)
+
+    def add(archive: zipfile.ZipFile, name: str, data: bytes) -> None:
+        member = zipfile.ZipInfo(name, ZIP_DATE)
+        member.compress_type = zipfile.ZIP_DEFLATED
+        member.external_attr = 0o644 << 16
+        archive.writestr(member, data)
+
     try:
-        with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as archive:
-            archive.writestr("modelDescription.xml", model_description)
-            archive.write(shared_library, f"binaries/{PLATFORM}/{model_identifier}.so")
+        with zipfile.ZipFile(temporary, "w") as archive:
+            add(archive, "modelDescription.xml", model_description)
+            for platform_name, library in binaries.items():
+                add(archive, f"binaries/{platform_name}/{library.name}", library.read_bytes())
+            for path in sorted(p for p in sources_dir.rglob("*") if p.is_file()):
+                add(archive, f"sources/{path.relative_to(sources_dir).as_posix()}", path.read_bytes())
+            add(archive, "documentation/index.html", documentation.encode())
+            for name in SUNDIALS_NOTICES:
+                add(archive, f"documentation/licenses/SUNDIALS-{name}.txt", (SUNDIALS_DIR / name).read_bytes())
         os.chmod(temporary, 0o644)
         os.replace(temporary, destination)
     finally:
         if os.path.exists(temporary):
             os.unlink(temporary)
-

@@ -67,11 +67,14 @@ static int event_indicators(sunrealtype t, N_Vector y, sunrealtype *gout, void *
     return 0;
 }
 
-static void report_cvode_error(int error_code, const char *module, const char *function, char *msg,
-                               void *user_data)
+static void report_cvode_error(int line, const char *function, const char *file, const char *msg,
+                               SUNErrCode error_code, void *user_data, SUNContext context)
 {
-    instance_log((Instance *)user_data, fmi2Warning, "logStatusWarning", "%s %s (%d): %s", module, function,
-                 error_code, msg);
+    (void)line;
+    (void)file;
+    (void)context;
+    instance_log((Instance *)user_data, fmi2Warning, "logStatusWarning", "CVODE %s (%d): %s", function,
+                 (int)error_code, msg);
 }
 
 int cosim_create(Instance *inst)
@@ -86,7 +89,9 @@ int cosim_create(Instance *inst)
         return 1;
     }
     inst->solver = s;
-    if (SUNContext_Create(NULL, &s->context) != 0) {
+    /* SUNDIALS' own error handler prints to stderr: ours sends the messages to the FMI logger. */
+    if (SUNContext_Create(SUN_COMM_NULL, &s->context) != 0 || SUNContext_ClearErrHandlers(s->context) != 0 ||
+        SUNContext_PushErrHandler(s->context, report_cvode_error, inst) != 0) {
         return 1;
     }
     s->y = N_VNew_Serial((sunindextype)n, s->context);
@@ -104,7 +109,6 @@ int cosim_create(Instance *inst)
     N_VConst(1.0, s->absolute_tolerance);
     if (CVodeInit(s->cvode, right_hand_side, 0.0, s->y) != CV_SUCCESS ||
         CVodeSetUserData(s->cvode, inst) != CV_SUCCESS ||
-        CVodeSetErrHandlerFn(s->cvode, report_cvode_error, inst) != CV_SUCCESS ||
         CVodeSVtolerances(s->cvode, DEFAULT_RELATIVE_TOLERANCE, s->absolute_tolerance) != CV_SUCCESS ||
         CVodeSetLinearSolver(s->cvode, s->linear_solver, s->jacobian) != CV_SUCCESS ||
         CVodeSetMaxNumSteps(s->cvode, MAX_INTERNAL_STEPS) != CV_SUCCESS) {

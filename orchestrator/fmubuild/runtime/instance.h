@@ -39,9 +39,17 @@ typedef struct {
     CosimSolver *solver;     /* Co-Simulation only */
 } Instance;
 
+/* mingw-w64's C99 stdio (on with -std=c99) formats as glibc does (%zu); GCC's plain "printf" check
+ * there would be msvcrt's. */
+#if defined(__MINGW32__)
+#include <stdio.h>
+#define INSTANCE_LOG_FORMAT __MINGW_PRINTF_FORMAT
+#else
+#define INSTANCE_LOG_FORMAT printf
+#endif
 void instance_log(Instance *inst, fmi2Status status, const char *category, const char *format, ...)
 #if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
+    __attribute__((format(INSTANCE_LOG_FORMAT, 4, 5)))
 #endif
     ;
 fmi2Status instance_update(Instance *inst);
