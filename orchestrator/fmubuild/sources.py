@@ -55,7 +55,7 @@ def shared_files() -> dict[str, Path]:
 
 
 def cmake_lists(model_identifier: str) -> str:
-    """CMakeLists.txt of sources/: the shared library, installed into ../binaries/<FMI 2.0 platform>."""
+    """CMakeLists.txt of sources/: the shared library, installed into binaries/<FMI 2.0 platform> beside sources/."""
     listed = "\n".join(f"  {name}" for name in source_files(model_identifier))
     return f"""\
 # Builds the FMU's binary from these sources: the model, BrakeByWire's FMI 2.0 runtime and CVODE
@@ -100,9 +100,11 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 8)
 else()
   string(APPEND FMI_PLATFORM 32)
 endif()
+# The unpacked FMU: the folder that holds sources/.
+get_filename_component(FMU_ROOT "${{CMAKE_CURRENT_SOURCE_DIR}}" DIRECTORY)
 install(TARGETS {model_identifier}
-  LIBRARY DESTINATION ${{CMAKE_CURRENT_SOURCE_DIR}}/../binaries/${{FMI_PLATFORM}}
-  RUNTIME DESTINATION ${{CMAKE_CURRENT_SOURCE_DIR}}/../binaries/${{FMI_PLATFORM}})
+  LIBRARY DESTINATION ${{FMU_ROOT}}/binaries/${{FMI_PLATFORM}}
+  RUNTIME DESTINATION ${{FMU_ROOT}}/binaries/${{FMI_PLATFORM}})
 """
 
 
