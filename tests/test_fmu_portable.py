@@ -97,6 +97,15 @@ def test_model_description_carries_the_metadata(fmus):
 
 
 @pytest.mark.parametrize("plant", PLANTS)
+def test_plants_carry_the_default_experiment_of_their_annotation(fmus, plant):
+    experiment = _description(fmus[plant]).find("DefaultExperiment")
+    assert experiment is not None, plant
+    # modelica/BrakeByWire/Actuators/<plant>.mo: experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3)
+    assert {k: float(v) for k, v in experiment.attrib.items()} == {"startTime": 0.0, "stopTime": 2.0,
+                                                                   "tolerance": 1e-6, "stepSize": 1e-3}
+
+
+@pytest.mark.parametrize("plant", PLANTS)
 def test_documentation_lists_the_interface_and_the_paper_sets(fmus, plant):
     with zipfile.ZipFile(fmus[plant]) as archive:
         page = archive.read("documentation/index.html").decode()

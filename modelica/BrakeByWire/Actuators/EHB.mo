@@ -103,5 +103,6 @@ pad travel x_cal (Eqs 1-3), and E_usage.</p>
 (errata to Eq 1). The clamp force is K_cal max(x_cal - x_0, 0), the spring term of Eq 2.</p>
 <p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={255,235,230}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EHB")}));
+                   Text(extent={{-90,30},{90,-30}}, textString="EHB")}),
+    experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EHB;

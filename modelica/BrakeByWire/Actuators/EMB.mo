@@ -87,5 +87,6 @@ States: winding flux L_m I_m, rotor momentum J_m omega_m, LuGre bristle deflecti
 <p>Defaults are Table 1's initial EMB set, bounds Table 1's; x_0 and the LuGre constants are in the <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide</a>.</p>
 <p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,240,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EMB")}));
+                   Text(extent={{-90,30},{90,-30}}, textString="EMB")}),
+    experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EMB;

@@ -128,5 +128,6 @@ X_cal = X_w tan(alpha), and E_usage. Eq 9h mixes X_w and X_cal; here the normal 
 which with the default x_0 = 0 is Eq 9g's K_cal X_w tan(alpha).</p>
 <p>Power balance: P_source = P_loss + der(E_stored), where P_source includes the disc's share through the wedge.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,255,230}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EWB")}));
+                   Text(extent={{-90,30},{90,-30}}, textString="EWB")}),
+    experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EWB;
