@@ -103,8 +103,9 @@ def test_actuator_states_inputs_outputs(actuator):
     assert s.balanced
     assert set(s.states) == states and s.n_states == len(states)
     assert set(s.inputs) == inputs
-    # rumoca lists an output that is also a state (E_usage) among the states only.
-    assert set(s.outputs) == outputs
+    # rumoca lists an output that is also a state (E_usage) among the states only, and the outputs of
+    # components (a detector's y) among the outputs: the model's interface is its top-level outputs.
+    assert {name for name in s.outputs if "." not in name} == outputs
 
 
 @pytest.mark.parametrize("model, class_name", [("EHB", "BrakeByWire.Actuators.EHB"), ("EMB", "BrakeByWire.Actuators.EMB"),

@@ -33,12 +33,13 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
     annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
   BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice buildValve(C_d=C_d, S=S_b, rho=rho, dp_smooth=dp_smooth) "Build valve"
     annotation (Placement(transformation(extent={{-60,60},{-40,80}})));
-  BrakeByWire.BondGraph.Junctions.J0 cylinder(n=4) "Cylinder chamber: common pressure P_cyl"
+  BrakeByWire.BondGraph.Junctions.J0 cylinder(n=5) "Cylinder chamber: common pressure P_cyl"
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   BrakeByWire.BondGraph.Elements.C fluid(c=V_cyl/beta_hf) "Fluid compliance V_cyl/beta_hf"
     annotation (Placement(transformation(extent={{-30,20},{-10,40}})));
   BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice dumpValve(C_d=C_d, S=S_d, rho=rho, dp_smooth=dp_smooth) "Dump valve to the tank (0 Pa gauge)"
     annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
+  BrakeByWire.BondGraph.Sensors.De pressure "Cylinder pressure P_cyl (effort of the chamber junction)";
   BrakeByWire.BondGraph.Elements.TF piston(m=1/S_p) "Piston: pad speed per volume flow, 1/S_p"
     annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   BrakeByWire.BondGraph.Junctions.J1 pad(nIn=1, nOut=3) "Pad: common speed"
@@ -89,8 +90,9 @@ equation
   connect(pad.portsOut[1], padMass.port);
   connect(pad.portsOut[2], padDamping.port);
   connect(pad.portsOut[3], caliper.port);
-  F_cl = caliper.F;
-  P_cyl = cylinder.e;
+  connect(caliper.F, F_cl);
+  connect(cylinder.ports[5], pressure.port);
+  connect(pressure.y, P_cyl);
   P_usage = buildValve.lossPower + dumpValve.lossPower;
   der(E_usage) = P_usage;
   annotation (

@@ -74,10 +74,10 @@ equation
   assert(tau_s >= 0, "EMB: tau_s (static friction torque) must be zero or positive");
   connect(V_in, drive.V_in);
   connect(drive.port_b, caliper.port);
-  drive.F_n = F_cl;
-  F_cl = caliper.F;
-  I_m = drive.I_m;
-  omega_m = drive.omega_m;
+  connect(caliper.F, F_cl);
+  connect(caliper.F, drive.F_n);
+  connect(drive.I_m, I_m);
+  connect(drive.omega_m, omega_m);
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (

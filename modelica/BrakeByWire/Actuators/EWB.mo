@@ -112,10 +112,10 @@ equation
   connect(wedgeTravel.portsOut[1], wedgeMass.port);
   connect(wedgeTravel.portsOut[2], wedge.port_a);
   connect(wedge.port_b, caliper.port);
-  drive.F_n = F_cl;
-  F_cl = caliper.F;
-  I_m = drive.I_m;
-  omega_m = drive.omega_m;
+  connect(caliper.F, F_cl);
+  connect(caliper.F, drive.F_n);
+  connect(drive.I_m, I_m);
+  connect(drive.omega_m, omega_m);
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (

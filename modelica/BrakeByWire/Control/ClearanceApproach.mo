@@ -7,7 +7,7 @@ block ClearanceApproach "Closes the pad clearance at a fixed speed; the force lo
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Measured clamp force"
     annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-  output Boolean active "True until the first contact while more force is asked for"
+  BrakeByWire.Interfaces.BooleanOutput active "True until the first contact while more force is asked for"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   discrete Boolean touched_before(start=false, fixed=true) "Contact seen at an earlier sample";
   Boolean touched "Contact seen up to now";

@@ -21,16 +21,23 @@ block EHBController "EHB force loop with the valve logic of Fig. 5: u_b from the
   BrakeByWire.Control.SampledStateSpace force(n=n_force, Ts=Ts, A=A_force, B=B_force, C=C_force, D=D_force,
     k_aw=k_aw_force) "Force controller";
   BrakeByWire.Control.Limiter valveLimit(lower=0, upper=1) "Duty-ratio range of the build valve";
+  BrakeByWire.Blocks.Feedback forceError "Force error F_ref - F_cl";
+  BrakeByWire.Control.ValveLogic valves(deadband=deadband) "Build and dump valves, both closed in the dead band";
+  BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward";
+  BrakeByWire.Blocks.BooleanConstant running(k=false) "The controller is never held";
 equation
-  assert(deadband >= 0, "EHBController: the dead band must be zero or positive");
-  force.e = F_ref - F_cl;
-  force.u_ff = 0;
-  force.hold = false;
-  valveLimit.u = force.u;
-  force.u_sat = valveLimit.y;
-  u_ctrl = force.u;
-  u_b = noEvent(if abs(F_ref - F_cl) < deadband then 0 else valveLimit.y);
-  u_d = noEvent(if abs(F_ref - F_cl) < deadband then 0 else 1 - valveLimit.y);
+  connect(F_ref, forceError.u1);
+  connect(F_cl, forceError.u2);
+  connect(forceError.y, force.e);
+  connect(noFeedforward.y, force.u_ff);
+  connect(running.y, force.hold);
+  connect(force.u, valveLimit.u);
+  connect(valveLimit.y, force.u_sat);
+  connect(force.u, u_ctrl);
+  connect(forceError.y, valves.e);
+  connect(valveLimit.y, valves.u);
+  connect(valves.u_b, u_b);
+  connect(valves.u_d, u_d);
   annotation (Documentation(info="<html>
 <p><code>orchestrator.closed_loop._ehb_step</code> as a block: the force controller's limited output drives the
 build valve and <code>u_d = 1 - u_b</code> the dump valve; while the force error is inside the dead band both

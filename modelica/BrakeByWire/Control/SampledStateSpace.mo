@@ -13,7 +13,7 @@ block SampledStateSpace "Discrete-time state space with gain anti-windup: u = C 
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput u_sat "The limited output (from the limiter), for the anti-windup"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
-  input Boolean hold "While true the state is put back to zero at the next sample (the loop at rest)"
+  BrakeByWire.Interfaces.BooleanInput hold "While true the state is put back to zero at the next sample (the loop at rest)"
     annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
   BrakeByWire.Interfaces.RealOutput u "Controller output C x + D e + u_ff (before the limiter)"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));

@@ -8,7 +8,8 @@ model BurckhardtTyre "Longitudinal tyre force from slip, Burckhardt law (dissipa
   parameter BrakeByWire.Units.Velocity v_min(min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)";
   BrakeByWire.Units.Velocity v_rim "Speed of the tyre's rim, omega*R_eff (flow into port_a)";
   BrakeByWire.Units.Velocity v "Vehicle speed (flow into port_b)";
-  BrakeByWire.Units.DimensionlessRatio s "Longitudinal slip, positive when braking";
+  BrakeByWire.Interfaces.RealOutput s(unit="1") "Longitudinal slip, positive when braking"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={0,110})));
   BrakeByWire.Units.DimensionlessRatio mu "Tyre-road friction coefficient";
   BrakeByWire.Units.Force F_x "Tyre force: decelerates the vehicle, spins up the wheel";
   BrakeByWire.Units.Power lossPower "Power dissipated in the contact patch";

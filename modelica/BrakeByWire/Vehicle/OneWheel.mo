@@ -18,7 +18,7 @@ model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt t
   BrakeByWire.Interfaces.RealOutput slip(unit="1") "Longitudinal slip"
     annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
 
-  BrakeByWire.BondGraph.Junctions.J1 wheel(nIn=0, nOut=4) "Wheel: common speed omega"
+  BrakeByWire.BondGraph.Junctions.J1 wheel(nIn=0, nOut=5) "Wheel: common speed omega"
     annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
   BrakeByWire.BondGraph.Elements.I wheelInertia(i=J_y, p_start=J_y*v_start/R_eff) "Wheel inertia J_y"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
@@ -30,8 +30,10 @@ model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt t
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   BrakeByWire.Vehicle.BurckhardtTyre tyre(F_z=M*g_n) "Tyre-road contact"
     annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-  BrakeByWire.BondGraph.Junctions.J1 body(nIn=0, nOut=2) "Vehicle body: common speed v"
+  BrakeByWire.BondGraph.Junctions.J1 body(nIn=0, nOut=3) "Vehicle body: common speed v"
     annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  BrakeByWire.BondGraph.Sensors.Df wheelSpeed "Wheel speed (flow of the wheel junction)";
+  BrakeByWire.BondGraph.Sensors.Df vehicleSpeed "Vehicle speed (flow of the body junction)";
   BrakeByWire.BondGraph.Elements.I mass(i=M, p_start=M*v_start) "Quarter-car mass M"
     annotation (Placement(transformation(extent={{60,-10},{80,10}})));
 equation
@@ -50,9 +52,11 @@ equation
   connect(rolling.port_b, tyre.port_a);
   connect(body.portsOut[1], mass.port);
   connect(body.portsOut[2], tyre.port_b);
-  v = body.f;
-  omega = wheel.f;
-  slip = tyre.s;
+  connect(wheel.portsOut[5], wheelSpeed.port);
+  connect(wheelSpeed.y, omega);
+  connect(body.portsOut[3], vehicleSpeed.port);
+  connect(vehicleSpeed.y, v);
+  connect(tyre.s, slip);
   annotation (Documentation(info="<html><p>The wheel's kinetic energy drives the bearing, brake and tyre; the tyre
 force decelerates the body. Every bond points out of the two 1-junctions, so the efforts at each sum to zero.
 Parameter origins: <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide.Parameters</a>; r_disc is an estimate.</p></html>"),

@@ -24,7 +24,7 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
 
   BrakeByWire.BondGraph.Sources.MSe supply "Voltage supply"
     annotation (Placement(transformation(extent={{-90,-10},{-70,10}})));
-  BrakeByWire.BondGraph.Junctions.J1 circuit(nIn=1, nOut=3) "Motor circuit: common current I_m"
+  BrakeByWire.BondGraph.Junctions.J1 circuit(nIn=1, nOut=4) "Motor circuit: common current I_m"
     annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
   BrakeByWire.BondGraph.Elements.R winding(r=R_m) "Winding resistance R_m"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
@@ -32,7 +32,7 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
     annotation (Placement(transformation(extent={{-60,-40},{-40,-20}})));
   BrakeByWire.BondGraph.Elements.GY motor(r=K_t) "Electromechanical conversion K_t"
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
-  BrakeByWire.BondGraph.Junctions.J1 shaft(nIn=1, nOut=4) "Motor shaft: common speed omega_m"
+  BrakeByWire.BondGraph.Junctions.J1 shaft(nIn=1, nOut=5) "Motor shaft: common speed omega_m"
     annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   BrakeByWire.BondGraph.Elements.I inertia(i=J_m) "Rotor, gear and screw inertia J_m"
     annotation (Placement(transformation(extent={{0,20},{20,40}})));
@@ -41,11 +41,13 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
   BrakeByWire.BondGraph.Nonlinear.LuGreFriction friction(sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2,
     omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s) "LuGre friction of gears and screw"
     annotation (Placement(transformation(extent={{20,-70},{40,-50}})));
+  BrakeByWire.BondGraph.Sensors.Df currentSensor "Motor current I_m (flow of the circuit junction)";
+  BrakeByWire.BondGraph.Sensors.Df speedSensor "Motor speed omega_m (flow of the shaft junction)";
+  BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current";
+  BrakeByWire.Interfaces.RealOutput omega_m(unit="rad/s") "Motor speed";
   BrakeByWire.BondGraph.Elements.TF screw(m=N) "Gear and screw"
     annotation (Placement(transformation(extent={{50,-10},{70,10}})));
 
-  BrakeByWire.Units.Current I_m = circuit.f "Motor current";
-  BrakeByWire.Units.AngularVelocity omega_m = shaft.f "Motor speed";
   BrakeByWire.Units.Power P_loss = winding.lossPower + viscous.lossPower + friction.lossPower "Power dissipated in the drive";
   BrakeByWire.Units.Energy E_stored = inductance.energy + inertia.energy + friction.energy "Energy stored in the drive";
 equation
@@ -61,6 +63,10 @@ equation
   connect(shaft.portsOut[3], friction.port);
   connect(shaft.portsOut[4], screw.port_a);
   connect(screw.port_b, port_b);
+  connect(circuit.portsOut[4], currentSensor.port);
+  connect(currentSensor.y, I_m);
+  connect(shaft.portsOut[5], speedSensor.port);
+  connect(speedSensor.y, omega_m);
   annotation (Documentation(info="<html>
 <p>Electrical 1-junction (current I_m) with the supply V_in, R_m, L_m and the gyrator K_t (Eqs 8a, 9a);
 mechanical 1-junction (speed omega_m) with J_m, D_m, LuGre friction (Eq 10) and the screw transformer N = N_s N_p

@@ -5,7 +5,8 @@ model ContactStiffness "One-sided C element: e = k*max(x - x_0, 0) (caliper with
   parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Clearance before contact";
   parameter BrakeByWire.Units.Length x_start = 0 "Initial displacement";
   BrakeByWire.Units.Length x(start=x_start, fixed=true) "Displacement, the time integral of the flow";
-  BrakeByWire.Units.Force F "Contact force (the port effort)";
+  BrakeByWire.Interfaces.RealOutput F(unit="N") "Contact force (the port effort)"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={0,110})));
   BrakeByWire.Units.Energy energy "Stored elastic energy";
 equation
   der(x) = f;

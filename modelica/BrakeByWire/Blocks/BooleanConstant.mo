@@ -1,0 +1,12 @@
+within BrakeByWire.Blocks;
+block BooleanConstant "Constant Boolean signal y = k"
+  parameter Boolean k = false "Value of the output";
+  BrakeByWire.Interfaces.BooleanOutput y "k"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+equation
+  y = k;
+  annotation (Documentation(info="<html><p>y = k.</p></html>"),
+    Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={255,0,255}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,40},{90,-40}}, textString="%k", lineColor={255,0,255}),
+                   Text(extent={{-100,150},{100,110}}, textString="%name", lineColor={0,0,255})}));
+end BooleanConstant;
