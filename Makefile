@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test fmus optimize figures bench soak clean distclean venv system-packages test-packages
+.PHONY: all test fmus optimize figures bench soak diagrams clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -59,6 +59,10 @@ WORKERS ?= 2
 optimize: fmus
 	$(PY) -m orchestrator optimize --output results --workers $(WORKERS) $(if $(QUICK),--quick) \
 		$(if $(SCHEDULER),--scheduler $(SCHEDULER)) $(if $(SEED),--seed $(SEED))
+
+# The Modelica library's Icon and Diagram layers as SVG (modelica/BrakeByWire/Resources/Images).
+diagrams: $(STAMP)
+	$(PY) -m orchestrator.diagrams
 
 # Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
 bench: fmus

@@ -198,16 +198,22 @@ class _Canvas:
                              f'stroke="{stroke}" stroke-width="0.5"/>')
 
     def text(self, corners: list[Point], string: str, color: str) -> None:
+        """A Text in the box of its four transformed corners (x1,y1), (x2,y1), (x2,y2), (x1,y2): turned with
+        the component, but never upside down (as the Modelica tools keep text readable)."""
         xmin, ymin, xmax, ymax = _bounding(corners)
         if not string:
             return
         self._xy((xmin, ymin))
         self._xy((xmax, ymax))
-        height, width = ymax - ymin, xmax - xmin
+        width, height = math.dist(corners[0], corners[1]), math.dist(corners[1], corners[2])
+        angle = math.degrees(math.atan2(corners[1][1] - corners[0][1], corners[1][0] - corners[0][0]))
+        angle = (angle + 90) % 180 - 90          # readable: within [-90, 90)
         size = max(min(0.8 * height, 1.6 * width / max(len(string), 1)), 0.5)
-        self.elements.append(f'<text x="{(xmin + xmax) / 2:.3f}" y="{-(ymin + ymax) / 2:.3f}" font-size="{size:.2f}" '
+        cx, cy = (xmin + xmax) / 2, -(ymin + ymax) / 2
+        turn = f' transform="rotate({-angle:.1f} {cx:.3f} {cy:.3f})"' if abs(angle) > 1e-6 else ""
+        self.elements.append(f'<text x="{cx:.3f}" y="{cy:.3f}" font-size="{size:.2f}" '
                              f'font-family="sans-serif" text-anchor="middle" dominant-baseline="central" '
-                             f'fill="{color}">{html.escape(string)}</text>')
+                             f'fill="{color}"{turn}>{html.escape(string)}</text>')
 
     def svg(self, margin: float = 4.0) -> str:
         xmin, ymin, xmax, ymax = _bounding(self.points or [(-100, -100), (100, 100)])

@@ -32,10 +32,12 @@ def test_every_file_parses():
 
 
 def test_msl_style_layout():
-    for folder in [p for p in (ROOT / "BrakeByWire").rglob("*") if p.is_dir()] + [ROOT / "BrakeByWire"]:
+    # Resources/ holds files, not classes (as the MSL's Modelica/Resources).
+    folders = [p for p in (ROOT / "BrakeByWire").rglob("*") if p.is_dir() and "Resources" not in p.parts]
+    for folder in folders + [ROOT / "BrakeByWire"]:
         assert (folder / "package.mo").is_file(), f"{folder} has no package.mo"
         members = {p.stem for p in folder.glob("*.mo") if p.name != "package.mo"} | \
-                  {p.name for p in folder.iterdir() if p.is_dir()}
+                  {p.name for p in folder.iterdir() if p.is_dir() and p.name != "Resources"}
         order = (folder / "package.order").read_text().split()
         assert sorted(order) == sorted(members), f"{folder}/package.order lists {order}, folder holds {sorted(members)}"
     for name in CLASSES:

@@ -15,9 +15,9 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
   parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)";
 
   BrakeByWire.Interfaces.RealInput u_b(unit="1", min=0, max=1) "Build valve duty ratio (0 closed .. 1 open)"
-    annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
+    annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput u_d(unit="1", min=0, max=1) "Dump valve duty ratio (0 closed .. 1 open)"
-    annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
+    annotation (Placement(transformation(extent={{-140,-40},{-100,0}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp force K_cal max(x_cal - x_0, 0)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Valve losses, Eqs 25a + 25b"
@@ -28,28 +28,29 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
     annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
 
   BrakeByWire.BondGraph.Sources.Se supply(e0=P_in) "High-pressure supply P_in"
-    annotation (Placement(transformation(extent={{-90,30},{-70,50}})));
+    annotation (Placement(transformation(extent={{-70,-10},{-90,10}})));
   BrakeByWire.BondGraph.Junctions.J1 buildLine(nIn=1, nOut=2) "Build line: common flow through the build valve"
-    annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
+    annotation (Placement(transformation(extent={{-65,-10},{-45,10}})));
   BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice buildValve(C_d=C_d, S=S_b, rho=rho, dp_smooth=dp_smooth) "Build valve"
-    annotation (Placement(transformation(extent={{-60,60},{-40,80}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={-51,40})));
   BrakeByWire.BondGraph.Junctions.J0 cylinder(n=5) "Cylinder chamber: common pressure P_cyl"
-    annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+    annotation (Placement(transformation(extent={{-35,-10},{-15,10}})));
   BrakeByWire.BondGraph.Elements.C fluid(c=V_cyl/beta_hf) "Fluid compliance V_cyl/beta_hf"
-    annotation (Placement(transformation(extent={{-30,20},{-10,40}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={-25,40})));
   BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice dumpValve(C_d=C_d, S=S_d, rho=rho, dp_smooth=dp_smooth) "Dump valve to the tank (0 Pa gauge)"
-    annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
-  BrakeByWire.BondGraph.Sensors.De pressure "Cylinder pressure P_cyl (effort of the chamber junction)";
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-25,-40})));
+  BrakeByWire.BondGraph.Sensors.De pressure "Cylinder pressure P_cyl (effort of the chamber junction)"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={5,-40})));
   BrakeByWire.BondGraph.Elements.TF piston(m=1/S_p) "Piston: pad speed per volume flow, 1/S_p"
-    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    annotation (Placement(transformation(extent={{10,-10},{30,10}})));
   BrakeByWire.BondGraph.Junctions.J1 pad(nIn=1, nOut=3) "Pad: common speed"
-    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    annotation (Placement(transformation(extent={{35,-10},{55,10}})));
   BrakeByWire.BondGraph.Elements.I padMass(i=m_p) "Piston and pad mass m_p"
-    annotation (Placement(transformation(extent={{30,20},{50,40}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={49,40})));
   BrakeByWire.BondGraph.Elements.R padDamping(r=b_p) "Pad damping b_p"
-    annotation (Placement(transformation(extent={{30,-40},{50,-20}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={49,-40})));
   BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper stiffness K_cal with clearance x_0"
-    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+    annotation (Placement(transformation(extent={{65,-10},{85,10}})));
 
   BrakeByWire.Units.Power P_source = supply.power "Power delivered by the supply";
   BrakeByWire.Units.Power P_loss = buildValve.lossPower + dumpValve.lossPower + padDamping.lossPower "Power dissipated by all dissipative elements";
@@ -78,21 +79,21 @@ equation
   assert(b_p >= 0, "EHB: b_p (pad damping) must be zero or positive");
   assert(x_0 >= 0, "EHB: x_0 (caliper clearance) must be zero or positive");
   assert(dp_smooth > 0, "EHB: dp_smooth (orifice smoothing pressure) must be positive");
-  connect(u_b, buildValve.u);
-  connect(u_d, dumpValve.u);
-  connect(supply.port, buildLine.portsIn[1]);
-  connect(buildLine.portsOut[1], buildValve.port);
-  connect(buildLine.portsOut[2], cylinder.ports[1]);
-  connect(cylinder.ports[2], fluid.port);
-  connect(cylinder.ports[3], dumpValve.port);
-  connect(cylinder.ports[4], piston.port_a);
-  connect(piston.port_b, pad.portsIn[1]);
-  connect(pad.portsOut[1], padMass.port);
-  connect(pad.portsOut[2], padDamping.port);
-  connect(pad.portsOut[3], caliper.port);
-  connect(caliper.F, F_cl);
-  connect(cylinder.ports[5], pressure.port);
-  connect(pressure.y, P_cyl);
+  connect(u_b, buildValve.u) annotation (Line(points={{-120,60},{-90.5,60},{-90.5,40},{-61,40}}, color={0,0,127}));
+  connect(u_d, dumpValve.u) annotation (Line(points={{-120,-20},{-105,-20},{-105,-65},{-10,-65},{-10,-40},{-15,-40}}, color={0,0,127}));
+  connect(supply.port, buildLine.portsIn[1]) annotation (Line(points={{-70,0},{-59,0}}, color={0,0,0}));
+  connect(buildLine.portsOut[1], buildValve.port) annotation (Line(points={{-51,0},{-51,30}}, color={0,0,0}));
+  connect(buildLine.portsOut[2], cylinder.ports[1]) annotation (Line(points={{-51,0},{-25,0}}, color={0,0,0}));
+  connect(cylinder.ports[2], fluid.port) annotation (Line(points={{-25,0},{-25,30}}, color={0,0,0}));
+  connect(cylinder.ports[3], dumpValve.port) annotation (Line(points={{-25,0},{-25,-30}}, color={0,0,0}));
+  connect(cylinder.ports[4], piston.port_a) annotation (Line(points={{-25,0},{10,0}}, color={0,0,0}));
+  connect(piston.port_b, pad.portsIn[1]) annotation (Line(points={{30,0},{41,0}}, color={0,0,0}));
+  connect(pad.portsOut[1], padMass.port) annotation (Line(points={{49,0},{49,30}}, color={0,0,0}));
+  connect(pad.portsOut[2], padDamping.port) annotation (Line(points={{49,0},{49,-30}}, color={0,0,0}));
+  connect(pad.portsOut[3], caliper.port) annotation (Line(points={{49,0},{65,0}}, color={0,0,0}));
+  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,60},{110,60}}, color={0,0,127}));
+  connect(cylinder.ports[5], pressure.port) annotation (Line(points={{-25,0},{5,0},{5,-30}}, color={0,0,0}));
+  connect(pressure.y, P_cyl) annotation (Line(points={{5,-51},{5,-60},{95,-60},{95,-30},{110,-30}}, color={0,0,127}));
   P_usage = buildValve.lossPower + dumpValve.lossPower;
   der(E_usage) = P_usage;
   annotation (
@@ -105,6 +106,15 @@ pad travel x_cal (Eqs 1-3), and E_usage.</p>
 (errata to Eq 1). The clamp force is K_cal max(x_cal - x_0, 0), the spring term of Eq 2.</p>
 <p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={255,235,230}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EHB")}),
+                   Line(points={{-100,0},{-70,0}}, color={255,120,100}, thickness=2),
+                   Rectangle(extent={{-70,40},{20,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{-70,40},{-10,-40}}, lineColor={0,0,0}, fillColor={255,170,150}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{-10,40},{0,-40}}, lineColor={0,0,0}, fillColor={160,160,160}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{0,6},{56,-6}}, lineColor={0,0,0}, fillColor={160,160,160}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{56,34},{66,-34}}, lineColor={0,0,0}, fillColor={80,80,80}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{70,80},{82,-80}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,90},{60,52}}, textString="EHB", lineColor={0,0,0}),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="K_cal=%K_cal", lineColor={0,0,0})}),
     experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EHB;

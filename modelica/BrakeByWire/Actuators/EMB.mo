@@ -36,7 +36,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
     "Motor, drive train and screw"
     annotation (Placement(transformation(extent={{-60,-20},{-20,20}})));
   BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper contact stiffness K_cal with clearance x_0"
-    annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
 
   BrakeByWire.Units.Power P_source = drive.supply.power "Power delivered by all sources";
   BrakeByWire.Units.Power P_loss = drive.P_loss "Power dissipated by all dissipative elements";
@@ -72,12 +72,12 @@ equation
   assert(C >= 0, "EMB: C (Coulomb torque) must be zero or positive");
   assert(G >= 0, "EMB: G (load growth of the friction torque) must be zero or positive");
   assert(tau_s >= 0, "EMB: tau_s (static friction torque) must be zero or positive");
-  connect(V_in, drive.V_in);
-  connect(drive.port_b, caliper.port);
-  connect(caliper.F, F_cl);
-  connect(caliper.F, drive.F_n);
-  connect(drive.I_m, I_m);
-  connect(drive.omega_m, omega_m);
+  connect(V_in, drive.V_in) annotation (Line(points={{-120,0},{-64,0}}, color={0,0,127}));
+  connect(drive.port_b, caliper.port) annotation (Line(points={{-20,0},{0,0}}, color={0,0,0}));
+  connect(caliper.F, F_cl) annotation (Line(points={{10,11},{10,60},{110,60}}, color={0,0,127}));
+  connect(caliper.F, drive.F_n) annotation (Line(points={{10,11},{10,30},{30,30},{30,-40},{-40,-40},{-40,-24}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-46.2,22},{-46.2,45},{50,45},{50,-30},{110,-30}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-32.8,22},{-32.8,38},{60,38},{60,-60},{110,-60}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (
@@ -87,6 +87,14 @@ States: winding flux L_m I_m, rotor momentum J_m omega_m, LuGre bristle deflecti
 <p>Defaults are Table 1's initial EMB set, bounds Table 1's; x_0 and the LuGre constants are in the <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide</a>.</p>
 <p>Power balance: P_source = P_loss + der(E_stored).</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,240,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EMB")}),
+                   Ellipse(extent={{-86,30},{-36,-30}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-80,22},{-42,-22}}, textString="M", lineColor={0,0,0}),
+                   Rectangle(extent={{-36,10},{-20,-10}}, lineColor={0,0,0}, fillColor={160,160,160}, fillPattern=FillPattern.Solid),
+                   Line(points={{-20,0},{-14,12},{-4,-12},{6,12},{16,-12},{26,12},{36,-12},{46,0},{56,0}}, color={0,0,0}),
+                   Rectangle(extent={{56,34},{66,-34}}, lineColor={0,0,0}, fillColor={80,80,80}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{70,80},{82,-80}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,90},{60,52}}, textString="EMB", lineColor={0,0,0}),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="K_t=%K_t", lineColor={0,0,0})}),
     experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EMB;

@@ -41,23 +41,23 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
     "Motor, drive train and screw"
     annotation (Placement(transformation(extent={{-90,-20},{-50,20}})));
   BrakeByWire.BondGraph.Junctions.J0 shaftEnd(n=3) "Shaft end: common axial force F_m (Eq 9c)"
-    annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    annotation (Placement(transformation(extent={{-45,-10},{-25,10}})));
   BrakeByWire.BondGraph.Junctions.J1 shaftCompliance(nIn=1, nOut=2) "Axial deflection rate of the shaft, dq_ax/dt (Eq 9b)"
-    annotation (Placement(transformation(extent={{-40,-40},{-20,-20}})));
+    annotation (Placement(transformation(extent={{-45,-45},{-25,-25}})));
   BrakeByWire.BondGraph.Elements.C shaftStiffness(c=1/K_ax) "Axial shaft stiffness K_ax"
-    annotation (Placement(transformation(extent={{-40,-70},{-20,-50}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-31,-70})));
   BrakeByWire.BondGraph.Elements.R shaftDamping(r=D_ax) "Axial shaft damping D_ax"
-    annotation (Placement(transformation(extent={{-10,-70},{10,-50}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-10,-70})));
   BrakeByWire.BondGraph.Elements.TF incline(m=cos(alpha)) "Shaft along the incline to wedge travel: V_w = cos(alpha) * shaft speed"
-    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
   BrakeByWire.BondGraph.Junctions.J1 wedgeTravel(nIn=1, nOut=2) "Wedge travel: common speed V_w"
-    annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+    annotation (Placement(transformation(extent={{10,-10},{30,10}})));
   BrakeByWire.BondGraph.Elements.I wedgeMass(i=m_w*(1 + tan(alpha)^2)) "Wedge inertia on its travel and normal motion, m_w (1 + tan^2 alpha)"
-    annotation (Placement(transformation(extent={{20,20},{40,40}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={24,40})));
   BrakeByWire.BondGraph.Nonlinear.Wedge wedge(alpha=alpha, mu_cal=mu_cal) "Self-reinforcing wedge"
-    annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+    annotation (Placement(transformation(extent={{35,-10},{55,10}})));
   BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper and pad stiffness K_cal (normal direction)"
-    annotation (Placement(transformation(extent={{80,-40},{100,-20}})));
+    annotation (Placement(transformation(extent={{65,-10},{85,10}})));
 
   BrakeByWire.Units.Length X_w = caliper.x/tan(alpha) "Wedge travel";
   BrakeByWire.Units.Force F_B = wedge.F_B "Braking (friction) force on the disc, Eq 9g";
@@ -102,20 +102,20 @@ equation
   assert(C >= 0, "EWB: C (Coulomb torque) must be zero or positive");
   assert(G >= 0, "EWB: G (load growth of the friction torque) must be zero or positive");
   assert(tau_s >= 0, "EWB: tau_s (static friction torque) must be zero or positive");
-  connect(V_in, drive.V_in);
-  connect(drive.port_b, shaftEnd.ports[1]);
-  connect(shaftEnd.ports[2], shaftCompliance.portsIn[1]);
-  connect(shaftCompliance.portsOut[1], shaftStiffness.port);
-  connect(shaftCompliance.portsOut[2], shaftDamping.port);
-  connect(shaftEnd.ports[3], incline.port_a);
-  connect(incline.port_b, wedgeTravel.portsIn[1]);
-  connect(wedgeTravel.portsOut[1], wedgeMass.port);
-  connect(wedgeTravel.portsOut[2], wedge.port_a);
-  connect(wedge.port_b, caliper.port);
-  connect(caliper.F, F_cl);
-  connect(caliper.F, drive.F_n);
-  connect(drive.I_m, I_m);
-  connect(drive.omega_m, omega_m);
+  connect(V_in, drive.V_in) annotation (Line(points={{-120,0},{-94,0}}, color={0,0,127}));
+  connect(drive.port_b, shaftEnd.ports[1]) annotation (Line(points={{-50,0},{-35,0}}, color={0,0,0}));
+  connect(shaftEnd.ports[2], shaftCompliance.portsIn[1]) annotation (Line(points={{-35,0},{-35,-20},{-45,-20},{-45,-35},{-39,-35}}, color={0,0,0}));
+  connect(shaftCompliance.portsOut[1], shaftStiffness.port) annotation (Line(points={{-31,-35},{-31,-60}}, color={0,0,0}));
+  connect(shaftCompliance.portsOut[2], shaftDamping.port) annotation (Line(points={{-31,-35},{-10,-35},{-10,-60}}, color={0,0,0}));
+  connect(shaftEnd.ports[3], incline.port_a) annotation (Line(points={{-35,0},{-20,0}}, color={0,0,0}));
+  connect(incline.port_b, wedgeTravel.portsIn[1]) annotation (Line(points={{0,0},{16,0}}, color={0,0,0}));
+  connect(wedgeTravel.portsOut[1], wedgeMass.port) annotation (Line(points={{24,0},{24,30}}, color={0,0,0}));
+  connect(wedgeTravel.portsOut[2], wedge.port_a) annotation (Line(points={{24,0},{35,0}}, color={0,0,0}));
+  connect(wedge.port_b, caliper.port) annotation (Line(points={{55,0},{65,0}}, color={0,0,0}));
+  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,60},{110,60}}, color={0,0,127}));
+  connect(caliper.F, drive.F_n) annotation (Line(points={{75,11},{75,20},{90,20},{90,-90},{-70,-90},{-70,-24}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,55},{94,55},{94,-30},{110,-30}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,48},{97,48},{97,-60},{110,-60}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (
@@ -128,6 +128,14 @@ X_cal = X_w tan(alpha), and E_usage. Eq 9h mixes X_w and X_cal; here the normal 
 which with the default x_0 = 0 is Eq 9g's K_cal X_w tan(alpha).</p>
 <p>Power balance: P_source = P_loss + der(E_stored), where P_source includes the disc's share through the wedge.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={230,255,230}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,30},{90,-30}}, textString="EWB")}),
+                   Ellipse(extent={{-86,30},{-36,-30}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-80,22},{-42,-22}}, textString="M", lineColor={0,0,0}),
+                   Rectangle(extent={{-36,6},{10,-6}}, lineColor={0,0,0}, fillColor={160,160,160}, fillPattern=FillPattern.Solid),
+                   Polygon(points={{10,-50},{62,-50},{62,50},{10,-50}}, lineColor={0,0,0}, fillColor={120,120,120}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{62,50},{68,-50}}, lineColor={0,0,0}, fillColor={80,80,80}, fillPattern=FillPattern.Solid),
+                   Rectangle(extent={{70,80},{82,-80}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-90,90},{60,52}}, textString="EWB", lineColor={0,0,0}),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="alpha=%alpha", lineColor={0,0,0})}),
     experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-3));
 end EWB;

@@ -10,5 +10,6 @@ equation
   y = u1 + u2;
   annotation (Documentation(info="<html><p>y = u1 + u2.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-60,60},{60,-60}}, textString="+")}));
+                   Text(extent={{-60,60},{60,-60}}, textString="+"),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
 end Add;

@@ -23,5 +23,6 @@ equation
 <code>F_cl &gt; F_contact</code>; until then, while <code>F_ref &gt; 0</code>, the speed reference is the approach speed and
 the force controller is held at rest. The decision of a sample is remembered at the next one.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,40},{90,-40}}, textString="x_0")}));
+                   Text(extent={{-90,40},{90,-40}}, textString="x_0"),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
 end ClearanceApproach;

@@ -19,29 +19,36 @@ block EHBController "EHB force loop with the valve logic of Fig. 5: u_b from the
   BrakeByWire.Interfaces.RealOutput u_ctrl(unit="1") "Force controller output before the limiter"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   BrakeByWire.Control.SampledStateSpace force(n=n_force, Ts=Ts, A=A_force, B=B_force, C=C_force, D=D_force,
-    k_aw=k_aw_force) "Force controller";
-  BrakeByWire.Control.Limiter valveLimit(lower=0, upper=1) "Duty-ratio range of the build valve";
-  BrakeByWire.Blocks.Feedback forceError "Force error F_ref - F_cl";
-  BrakeByWire.Control.ValveLogic valves(deadband=deadband) "Build and dump valves, both closed in the dead band";
-  BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward";
-  BrakeByWire.Blocks.BooleanConstant running(k=false) "The controller is never held";
+    k_aw=k_aw_force) "Force controller"
+    annotation (Placement(transformation(extent={{-38,52},{-22,68}})));
+  BrakeByWire.Control.Limiter valveLimit(lower=0, upper=1) "Duty-ratio range of the build valve"
+    annotation (Placement(transformation(extent={{2,52},{18,68}})));
+  BrakeByWire.Blocks.Feedback forceError "Force error F_ref - F_cl"
+    annotation (Placement(transformation(extent={{-78,52},{-62,68}})));
+  BrakeByWire.Control.ValveLogic valves(deadband=deadband) "Build and dump valves, both closed in the dead band"
+    annotation (Placement(transformation(extent={{42,12},{58,28}})));
+  BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward"
+    annotation (Placement(transformation(extent={{-78,-8},{-62,8}})));
+  BrakeByWire.Blocks.BooleanConstant running(k=false) "The controller is never held"
+    annotation (Placement(transformation(extent={{-78,-38},{-62,-22}})));
 equation
-  connect(F_ref, forceError.u1);
-  connect(F_cl, forceError.u2);
-  connect(forceError.y, force.e);
-  connect(noFeedforward.y, force.u_ff);
-  connect(running.y, force.hold);
-  connect(force.u, valveLimit.u);
-  connect(valveLimit.y, force.u_sat);
-  connect(force.u, u_ctrl);
-  connect(forceError.y, valves.e);
-  connect(valveLimit.y, valves.u);
-  connect(valves.u_b, u_b);
-  connect(valves.u_d, u_d);
+  connect(F_ref, forceError.u1) annotation (Line(points={{-120,60},{-79.6,60}}, color={0,0,127}));
+  connect(F_cl, forceError.u2) annotation (Line(points={{-120,-60},{-70,-60},{-70,50.4}}, color={0,0,127}));
+  connect(forceError.y, force.e) annotation (Line(points={{-61.2,60},{-39.6,60}}, color={0,0,127}));
+  connect(noFeedforward.y, force.u_ff) annotation (Line(points={{-61.2,0},{-50.4,0},{-50.4,64.8},{-39.6,64.8}}, color={0,0,127}));
+  connect(running.y, force.hold) annotation (Line(points={{-61.2,-30},{-50.4,-30},{-50.4,55.2},{-39.6,55.2}}, color={0,0,127}));
+  connect(force.u, valveLimit.u) annotation (Line(points={{-21.2,60},{0.4,60}}, color={0,0,127}));
+  connect(valveLimit.y, force.u_sat) annotation (Line(points={{18.8,60},{-30,60},{-30,50.4}}, color={0,0,127}));
+  connect(force.u, u_ctrl) annotation (Line(points={{-21.2,60},{44.4,60},{44.4,-60},{110,-60}}, color={0,0,127}));
+  connect(forceError.y, valves.e) annotation (Line(points={{-61.2,60},{-10.4,60},{-10.4,24.8},{40.4,24.8}}, color={0,0,127}));
+  connect(valveLimit.y, valves.u) annotation (Line(points={{18.8,60},{29.6,60},{29.6,15.2},{40.4,15.2}}, color={0,0,127}));
+  connect(valves.u_b, u_b) annotation (Line(points={{58.8,24.8},{84.4,24.8},{84.4,60},{110,60}}, color={0,0,127}));
+  connect(valves.u_d, u_d) annotation (Line(points={{58.8,15.2},{84.4,15.2},{84.4,0},{110,0}}, color={0,0,127}));
   annotation (Documentation(info="<html>
 <p><code>orchestrator.closed_loop._ehb_step</code> as a block: the force controller's limited output drives the
 build valve and <code>u_d = 1 - u_b</code> the dump valve; while the force error is inside the dead band both
 valves are closed (Fig. 5) and the controller keeps running.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,40},{90,-40}}, textString="u_b u_d")}));
+                   Text(extent={{-90,40},{90,-40}}, textString="u_b u_d"),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
 end EHBController;

@@ -11,5 +11,7 @@ equation
 <p><code>orchestrator.scenarios.Scenario.reference</code> as a block (<code>rate = 0</code> for the step, whose
 rate there is infinite): the signal source of the closed loops exported as SSP.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Line(points={{-80,-60},{0,40},{80,40}}, color={0,0,127})}));
+                   Line(points={{-80,-60},{0,40},{80,40}}, color={0,0,127}),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="F_target=%F_target", lineColor={0,0,0})}));
 end ForceReference;

@@ -35,5 +35,6 @@ equation
 <code>g = tau_c + (tau_s - tau_c) exp(-|omega/omega_s|^j)</code>, both levels grown by <code>G max(F_cl, 0)</code>
 (Eq 10d): <code>orchestrator.control.discrete.FrictionFeedforward</code>, operation for operation.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-90,40},{90,-40}}, textString="I_ff")}));
+                   Text(extent={{-90,40},{90,-40}}, textString="I_ff"),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
 end FrictionFeedforward;

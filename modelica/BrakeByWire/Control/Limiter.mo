@@ -12,5 +12,6 @@ equation
   annotation (Documentation(info="<html><p>The limits of the loops: +/-42 V supply voltage, +/-25 A motor current,
 the EHB valve duty ratio in [0, 1]. No event: the signals it limits change only at the samples.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Line(points={{-70,-50},{-30,-50},{30,50},{70,50}}, color={0,0,127})}));
+                   Line(points={{-70,-50},{-30,-50},{30,50},{70,50}}, color={0,0,127}),
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
 end Limiter;

@@ -12,10 +12,10 @@ model EMBBrakingVehicle "One-wheel vehicle at 20 m/s braked by the EMB (2 V from
   BrakeByWire.Vehicle.OneWheel vehicle "One-wheel vehicle"
     annotation (Placement(transformation(extent={{30,-20},{70,20}})));
 equation
-  connect(apply.y, voltage.u1);
-  connect(hold.y, voltage.u2);
-  connect(voltage.y, emb.V_in);
-  connect(emb.F_cl, vehicle.F_cl);
+  connect(apply.y, voltage.u1) annotation (Line(points={{-69,20},{-65,20},{-65,-2},{-61,-2}}, color={0,0,127}));
+  connect(hold.y, voltage.u2) annotation (Line(points={{-69,-20},{-65,-20},{-65,-8},{-61,-8}}, color={0,0,127}));
+  connect(voltage.y, emb.V_in) annotation (Line(points={{-49.5,-5},{-46.75,-5},{-46.75,0},{-44,0}}, color={0,0,127}));
+  connect(emb.F_cl, vehicle.F_cl) annotation (Line(points={{2,12},{14,12},{14,0},{26,0}}, color={0,0,127}));
   annotation (experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=1e-4),
     Documentation(info="<html><p>The clamp force becomes brake torque on the wheel; the tyre slip and the vehicle's deceleration follow.</p></html>"));
 end EMBBrakingVehicle;

@@ -16,6 +16,12 @@ each a bond graph laid out as the paper's Figure 2 and compilable to an FMU on i
 <li><a href=\"modelica://BrakeByWire.Blocks\">Blocks</a>: the few signal blocks the examples and controllers need.</li>
 <li><a href=\"modelica://BrakeByWire.Examples\">Examples</a>: open-loop experiments and a braking manoeuvre.</li>
 </ul>
+<p>The diagrams of the three actuators, as <code>make diagrams</code> draws them from their annotations
+(every class's Icon and Diagram are in <code>Resources/Images</code>):</p>
+<p><img src=\"modelica://BrakeByWire/Resources/Images/Actuators.EHB.diagram.svg\" alt=\"EHB bond graph\"/></p>
+<p><img src=\"modelica://BrakeByWire/Resources/Images/Actuators.EMB.diagram.svg\" alt=\"EMB diagram\"/>
+<img src=\"modelica://BrakeByWire/Resources/Images/Actuators.Components.MotorDrive.diagram.svg\" alt=\"motor drive bond graph\"/></p>
+<p><img src=\"modelica://BrakeByWire/Resources/Images/Actuators.EWB.diagram.svg\" alt=\"EWB bond graph\"/></p>
 <p>The Python package of the repository (<code>orchestrator</code>) compiles the actuators and controllers to FMI 2.0
 FMUs, runs the closed loops and the optimizations of the paper; a Python model of the same equations checks
 the Modelica models.</p></html>"));

@@ -5,6 +5,11 @@ class ReleaseNotes "Release notes"
 <h4>Version 0.2.0</h4>
 <ul>
 <li>User's Guide; the library carries its parameter provenance and modelling choices itself.</li>
+<li>Diagrams: every component placed and every connection drawn from connector to connector; the actuators laid out
+as the paper's Figure 2; measured signals wired through connectors (effort and flow detectors, output connectors)
+instead of equations; the controllers built from blocks.</li>
+<li>Icons after BondLib: 0 and 1 junctions, element letters, the instance name and key parameter; pictures that tell
+the actuators and the vehicle apart.</li>
 <li>Units package (SI types after the MSL); parameter checks at initialization (Table 1's bounds, positive
 physical quantities, 0 &lt; alpha &lt; pi/2) with messages naming the parameter.</li>
 </ul>

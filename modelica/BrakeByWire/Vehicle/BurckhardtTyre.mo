@@ -24,5 +24,8 @@ equation
   lossPower = F_x*(v - v_rim);
   annotation (Documentation(info="<html><p>mu(s) = c1 (1 - exp(-c2 s)) - c3 s (Burckhardt), odd in s. The force is
 <code>F_x = mu F_z</code>; the element dissipates <code>F_x (v - v_rim)</code>.</p></html>"),
-    Icon(graphics={Ellipse(extent={{-50,50},{50,-50}}, lineColor={0,0,0}), Line(points={{-60,-50},{60,-50}}, color={0,0,0})}));
+    Icon(graphics={Ellipse(extent={{-40,40},{40,-40}}, lineColor={0,0,0}),
+                   Line(points={{-60,-40},{60,-40}}, color={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="F_z=%F_z", lineColor={0,0,0})}));
 end BurckhardtTyre;

@@ -17,5 +17,7 @@ equation
   lossPower = tau_b*omega;
   annotation (Documentation(info="<html><p>tau_b = n_faces mu_pad r_disc F_cl tanh(omega/omega_smooth): Coulomb friction,
 regularized near standstill.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-20,60},{20,-60}}, lineColor={0,0,0}, fillColor={180,180,180}, fillPattern=FillPattern.Solid)}));
+    Icon(graphics={Rectangle(extent={{-15,40},{15,-40}}, lineColor={0,0,0}, fillColor={180,180,180}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-100,-45},{100,-72}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-72},{100,-100}}, textString="r=%r_disc", lineColor={0,0,0})}));
 end DiscBrake;

@@ -10,5 +10,7 @@ equation
   e = q/c;
   energy = q^2/(2*c);
   annotation (Documentation(info="<html><p>Stores <code>energy = q^2/(2 c)</code>. A spring of stiffness k is a C element with c = 1/k.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="C")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="C", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="c=%c", lineColor={0,0,0})}));
 end C;

@@ -7,5 +7,7 @@ equation
   port_b.e = r*port_a.f;
   annotation (Documentation(info="<html><p>Power conserving. A DC motor is a GY with r = K_t:
 torque = K_t * current, back-EMF = K_t * speed.</p></html>"),
-    Icon(graphics={Text(extent={{-50,30},{50,-30}}, textString="GY")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="GY", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="r=%r", lineColor={0,0,0})}));
 end GY;

@@ -10,5 +10,7 @@ equation
   f = p/i;
   energy = p^2/(2*i);
   annotation (Documentation(info="<html><p>Stores <code>energy = p^2/(2 i)</code>.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="I")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="I", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="i=%i", lineColor={0,0,0})}));
 end I;

@@ -7,5 +7,7 @@ equation
   e = r*f;
   lossPower = e*f;
   annotation (Documentation(info="<html><p>Dissipates <code>lossPower = r*f^2</code>.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="R")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="R", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="r=%r", lineColor={0,0,0})}));
 end R;

@@ -7,5 +7,7 @@ equation
   -port_b.f = m*port_a.f;
   annotation (Documentation(info="<html><p>Power conserving: <code>port_a.e*port_a.f = -port_b.e*port_b.f</code>.
 A gear, screw or piston is a TF.</p></html>"),
-    Icon(graphics={Text(extent={{-50,30},{50,-30}}, textString="TF")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="TF", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="m=%m", lineColor={0,0,0})}));
 end TF;

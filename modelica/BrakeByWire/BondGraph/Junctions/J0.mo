@@ -11,6 +11,5 @@ equation
   sum(ports.f) = 0;
   annotation (Documentation(info="<html><p>All bonds share one effort; the flows into the junction add to zero,
 so the junction neither stores nor dissipates power.</p></html>"),
-    Icon(graphics={Ellipse(extent={{-40,40},{40,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-30,30},{30,-30}}, textString="0")}));
+    Icon(graphics={Ellipse(extent={{-40,40},{40,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid), Text(extent={{-30,30},{30,-30}}, textString="0", lineColor={0,0,0}), Text(extent={{-100,100},{100,45}}, textString="%name", lineColor={0,0,255})}));
 end J0;

@@ -18,6 +18,5 @@ equation
   annotation (Documentation(info="<html><p>All bonds share one flow. The half-arrow of each bond is expressed by the
 port it is connected to: power enters through <code>portsIn</code> and leaves through <code>portsOut</code>, so the
 efforts satisfy sum(portsIn.e) = sum(portsOut.e) and the junction conserves power.</p></html>"),
-    Icon(graphics={Ellipse(extent={{-40,40},{40,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-                   Text(extent={{-30,30},{30,-30}}, textString="1")}));
+    Icon(graphics={Ellipse(extent={{-40,40},{40,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid), Text(extent={{-30,30},{30,-30}}, textString="1", lineColor={0,0,0}), Text(extent={{-100,100},{100,45}}, textString="%name", lineColor={0,0,255})}));
 end J1;

@@ -15,5 +15,7 @@ equation
   energy = 0.5*k*max(x - x_0, 0)^2;
   annotation (Documentation(info="<html><p>The caliper spring of Eqs 2 and 8d: no force inside the clearance,
 linear stiffness once the pads touch. Conservative: <code>energy = k max(x - x_0, 0)^2 / 2</code>.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="C+")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="C+", lineColor={0,0,0}),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="k=%k", lineColor={0,0,0})}));
 end ContactStiffness;

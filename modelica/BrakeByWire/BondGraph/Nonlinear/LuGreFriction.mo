@@ -35,5 +35,8 @@ equation
 tau_f = sigma_0 z + sigma_1 dz/dt + sigma_2 omega, with tau_c = C + G F_n (Eq 10d). The static level grows with
 the load by the same G (tau_s(F_n) = tau_s + G F_n), as in the first author's model.</p>
 <p>The bristles store <code>energy = sigma_0 z^2 / 2</code>; the rest of the friction power is <code>lossPower</code>.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Text(extent={{-50,25},{50,-25}}, textString="LuGre")}));
+    Icon(graphics={Text(extent={{-60,45},{60,-25}}, textString="R", lineColor={0,0,0}),
+                   Text(extent={{-60,-20},{60,-42}}, textString="LuGre", lineColor={0,0,0}),
+                   Text(extent={{-100,-45},{100,-72}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-72},{100,-100}}, textString="C=%C", lineColor={0,0,0})}));
 end LuGreFriction;

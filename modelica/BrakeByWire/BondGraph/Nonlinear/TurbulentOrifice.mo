@@ -21,5 +21,8 @@ equation
 <p>The build and dump valves of Eq 1. As printed, Eq 1 takes sqrt(P_in - P_cyl), which cannot reverse;
 this element uses the regularized law <code>Q = C_d S u sqrt(2/rho) dp / (dp^2 + dp_smooth^2)^(1/4)</code>.
 The dissipated power <code>dp*Q</code> is the valve loss of Eqs 25a and 25b.</p></html>"),
-    Icon(graphics={Rectangle(extent={{-60,30},{60,-30}}, lineColor={0,0,0}), Polygon(points={{-30,20},{30,-20},{30,20},{-30,-20},{-30,20}}, lineColor={0,0,0})}));
+    Icon(graphics={Text(extent={{-60,45},{60,-25}}, textString="MR", lineColor={0,0,0}),
+                   Polygon(points={{-30,-22},{30,-42},{30,-22},{-30,-42},{-30,-22}}, lineColor={0,0,0}),
+                   Text(extent={{-100,-45},{100,-72}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-72},{100,-100}}, textString="S=%S", lineColor={0,0,0})}));
 end TurbulentOrifice;

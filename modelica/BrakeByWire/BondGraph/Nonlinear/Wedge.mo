@@ -24,5 +24,7 @@ Power balance: <code>port_a.e*V_w + discPower = F_N*V_w*tan(alpha)</code>, so th
 energy-consistent once the disc's share <code>discPower</code> is counted as a source.
 With the wedge inertia m_w (1 + tan(alpha)^2) on the travel junction and K_cal on port_b,
 this gives Eq 9e: m_w (1 + tan^2 alpha) dV_w/dt = F_m / cos(alpha) + K_cal X_w tan(alpha) (mu_cal - tan(alpha)).</p></html>"),
-    Icon(graphics={Polygon(points={{-60,-30},{60,-30},{60,30},{-60,-30}}, lineColor={0,0,0}, fillColor={220,220,220}, fillPattern=FillPattern.Solid)}));
+    Icon(graphics={Polygon(points={{-60,-30},{60,-30},{60,30},{-60,-30}}, lineColor={0,0,0}, fillColor={220,220,220}, fillPattern=FillPattern.Solid),
+                   Text(extent={{-100,100},{100,50}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-100,-50},{100,-100}}, textString="alpha=%alpha", lineColor={0,0,0})}));
 end Wedge;

@@ -8,5 +8,6 @@ equation
   e = u;
   power = -e*f;
   annotation (Documentation(info="<html><p>Imposes the effort given by the input signal <code>u</code>.</p></html>"),
-    Icon(graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}), Text(extent={{-50,30},{50,-30}}, textString="MSe")}));
+    Icon(graphics={Text(extent={{-60,40},{60,-40}}, textString="MSe", lineColor={0,0,0}),
+                   Text(extent={{-100,-45},{100,-72}}, textString="%name", lineColor={0,0,255})}));
 end MSe;
