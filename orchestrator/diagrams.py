@@ -62,9 +62,6 @@ class Transform:
         c, s = math.cos(math.radians(self.rotation)), math.sin(math.radians(self.rotation))
         return (self.origin[0] + c * x - s * y, self.origin[1] + s * x + c * y)
 
-    def then(self, outer: "Transform") -> "Chain":
-        return Chain((self, outer))
-
     def box(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) of the child's coordinate system in the parent."""
         return _bounding([self.apply(p) for p in ((-100, -100), (100, -100), (100, 100), (-100, 100))])
@@ -91,9 +88,8 @@ def _bounding(points: Iterable[Point]) -> tuple[float, float, float, float]:
 
 
 def _center(placement: Record) -> Point:
-    (x1, y1), (x2, y2) = placement.get("transformation").get("extent")
-    t = Transform.of(placement)
-    return t.apply((0.0, 0.0)) if t else ((x1 + x2) / 2, (y1 + y2) / 2)
+    """Where a placed connector sits: the center of its transformation."""
+    return Transform.of(placement).apply((0.0, 0.0))
 
 
 def connector_position(class_name: str, reference: str) -> Point:

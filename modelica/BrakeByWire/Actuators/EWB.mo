@@ -114,8 +114,8 @@ equation
   connect(wedge.port_b, caliper.port) annotation (Line(points={{55,0},{65,0}}, color={0,0,0}));
   connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,60},{110,60}}, color={0,0,127}));
   connect(caliper.F, drive.F_n) annotation (Line(points={{75,11},{75,20},{90,20},{90,-90},{-70,-90},{-70,-24}}, color={0,0,127}));
-  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,55},{94,55},{94,-30},{110,-30}}, color={0,0,127}));
-  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,48},{97,48},{97,-60},{110,-60}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,68},{94,68},{94,-30},{110,-30}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,62},{97,62},{97,-60},{110,-60}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (

@@ -28,20 +28,20 @@ block EHBController "EHB force loop with the valve logic of Fig. 5: u_b from the
   BrakeByWire.Control.ValveLogic valves(deadband=deadband) "Build and dump valves, both closed in the dead band"
     annotation (Placement(transformation(extent={{42,12},{58,28}})));
   BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward"
-    annotation (Placement(transformation(extent={{-78,-8},{-62,8}})));
+    annotation (Placement(transformation(extent={{-63,77},{-47,93}})));
   BrakeByWire.Blocks.BooleanConstant running(k=false) "The controller is never held"
-    annotation (Placement(transformation(extent={{-78,-38},{-62,-22}})));
+    annotation (Placement(transformation(extent={{-63,27},{-47,43}})));
 equation
   connect(F_ref, forceError.u1) annotation (Line(points={{-120,60},{-79.6,60}}, color={0,0,127}));
   connect(F_cl, forceError.u2) annotation (Line(points={{-120,-60},{-70,-60},{-70,50.4}}, color={0,0,127}));
   connect(forceError.y, force.e) annotation (Line(points={{-61.2,60},{-39.6,60}}, color={0,0,127}));
-  connect(noFeedforward.y, force.u_ff) annotation (Line(points={{-61.2,0},{-50.4,0},{-50.4,64.8},{-39.6,64.8}}, color={0,0,127}));
-  connect(running.y, force.hold) annotation (Line(points={{-61.2,-30},{-50.4,-30},{-50.4,55.2},{-39.6,55.2}}, color={0,0,127}));
+  connect(noFeedforward.y, force.u_ff) annotation (Line(points={{-46.2,85},{-42.9,85},{-42.9,64.8},{-39.6,64.8}}, color={0,0,127}));
+  connect(running.y, force.hold) annotation (Line(points={{-46.2,35},{-42.9,35},{-42.9,55.2},{-39.6,55.2}}, color={255,0,255}));
   connect(force.u, valveLimit.u) annotation (Line(points={{-21.2,60},{0.4,60}}, color={0,0,127}));
-  connect(valveLimit.y, force.u_sat) annotation (Line(points={{18.8,60},{-30,60},{-30,50.4}}, color={0,0,127}));
-  connect(force.u, u_ctrl) annotation (Line(points={{-21.2,60},{44.4,60},{44.4,-60},{110,-60}}, color={0,0,127}));
-  connect(forceError.y, valves.e) annotation (Line(points={{-61.2,60},{-10.4,60},{-10.4,24.8},{40.4,24.8}}, color={0,0,127}));
-  connect(valveLimit.y, valves.u) annotation (Line(points={{18.8,60},{29.6,60},{29.6,15.2},{40.4,15.2}}, color={0,0,127}));
+  connect(valveLimit.y, force.u_sat) annotation (Line(points={{18.8,60},{24,60},{24,48},{-30,48},{-30,50.4}}, color={0,0,127}));
+  connect(force.u, u_ctrl) annotation (Line(points={{-21.2,60},{-15,60},{-15,-60},{110,-60}}, color={0,0,127}));
+  connect(forceError.y, valves.e) annotation (Line(points={{-61.2,60},{-59,60},{-59,46},{30,46},{30,24.8},{40.4,24.8}}, color={0,0,127}));
+  connect(valveLimit.y, valves.u) annotation (Line(points={{18.8,60},{24,60},{24,15.2},{40.4,15.2}}, color={0,0,127}));
   connect(valves.u_b, u_b) annotation (Line(points={{58.8,24.8},{84.4,24.8},{84.4,60},{110,60}}, color={0,0,127}));
   connect(valves.u_d, u_d) annotation (Line(points={{58.8,15.2},{84.4,15.2},{84.4,0},{110,0}}, color={0,0,127}));
   annotation (Documentation(info="<html>

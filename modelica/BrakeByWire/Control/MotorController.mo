@@ -47,73 +47,75 @@ block MotorController "EMB and EWB cascade of Fig. 3: force, speed and current l
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Control.SampledStateSpace force(n=n_force, Ts=Ts, A=A_force, B=B_force, C=C_force, D=D_force, k_aw=0)
     "Force controller (no limit)"
-    annotation (Placement(transformation(extent={{-63,67},{-47,83}})));
+    annotation (Placement(transformation(extent={{-68,72},{-52,88}})));
   BrakeByWire.Control.SampledStateSpace speed(n=n_speed, Ts=Ts, A=A_speed, B=B_speed, C=C_speed, D=D_speed,
     k_aw=k_aw_speed) "Speed controller"
-    annotation (Placement(transformation(extent={{27,67},{43,83}})));
+    annotation (Placement(transformation(extent={{22,72},{38,88}})));
   BrakeByWire.Control.SampledStateSpace current(n=n_current, Ts=Ts, A=A_current, B=B_current, C=C_current,
     D=D_current, k_aw=k_aw_current) "Current controller"
-    annotation (Placement(transformation(extent={{27,-68},{43,-52}})));
+    annotation (Placement(transformation(extent={{22,-68},{38,-52}})));
   BrakeByWire.Control.Limiter currentLimit(lower=-I_max, upper=I_max) "Current limit on the speed controller's output"
-    annotation (Placement(transformation(extent={{57,67},{73,83}})));
+    annotation (Placement(transformation(extent={{52,72},{68,88}})));
   BrakeByWire.Control.Limiter voltageLimit(lower=-V_max, upper=V_max) "Voltage limit on the current controller's output"
-    annotation (Placement(transformation(extent={{57,-68},{73,-52}})));
+    annotation (Placement(transformation(extent={{52,-68},{68,-52}})));
   BrakeByWire.Control.FrictionFeedforward friction(C=C, G=G, tau_s=tau_s, omega_s=omega_s, j=j, K_t=K_t, band=band)
     "Friction feed-forward current"
-    annotation (Placement(transformation(extent={{-33,2},{-17,18}})));
+    annotation (Placement(transformation(extent={{-38,12},{-22,28}})));
   BrakeByWire.Control.ClearanceApproach approach(Ts=Ts, F_contact=F_contact, enabled=approach_on) "Clearance approach at a fixed pad speed"
-    annotation (Placement(transformation(extent={{-93,32},{-77,48}})));
+    annotation (Placement(transformation(extent={{-93,42},{-77,58}})));
   BrakeByWire.Blocks.Feedback forceError "Force error F_ref - F_cl"
-    annotation (Placement(transformation(extent={{-93,67},{-77,83}})));
+    annotation (Placement(transformation(extent={{-93,72},{-77,88}})));
   BrakeByWire.Blocks.Feedback speedError "Speed error omega_ref - omega_m"
-    annotation (Placement(transformation(extent={{-3,67},{13,83}})));
+    annotation (Placement(transformation(extent={{-8,72},{8,88}})));
   BrakeByWire.Blocks.Feedback currentError "Current error I_ref - I_m"
-    annotation (Placement(transformation(extent={{-3,-68},{13,-52}})));
+    annotation (Placement(transformation(extent={{-8,-68},{8,-52}})));
   BrakeByWire.Blocks.Switch speedReference "The approach speed while the clearance closes, the force controller's output after"
-    annotation (Placement(transformation(extent={{-33,67},{-17,83}})));
+    annotation (Placement(transformation(extent={{-38,72},{-22,88}})));
   BrakeByWire.Blocks.Constant approachSpeed(k=omega_approach) "Motor speed of the clearance approach"
-    annotation (Placement(transformation(extent={{-63,32},{-47,48}})));
+    annotation (Placement(transformation(extent={{-63,92},{-47,108}})));
   BrakeByWire.Blocks.Gain frictionOn(k=if compensate_friction then 1 else 0) "Friction feed-forward switched on or off"
-    annotation (Placement(transformation(extent={{-3,2},{13,18}})));
-  BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward into the force and current controllers"
-    annotation (Placement(transformation(extent={{-63,-28},{-47,-12}})));
+    annotation (Placement(transformation(extent={{-8,12},{8,28}})));
+  BrakeByWire.Blocks.Constant noFeedforward(k=0) "No feed-forward into the force controller"
+    annotation (Placement(transformation(extent={{-98,92},{-82,108}})));
+  BrakeByWire.Blocks.Constant noCurrentFeedforward(k=0) "No feed-forward into the current controller"
+    annotation (Placement(transformation(extent={{-8,-33},{8,-17}})));
   BrakeByWire.Blocks.BooleanConstant running(k=false) "The speed and current controllers are never held"
-    annotation (Placement(transformation(extent={{-3,32},{13,48}})));
+    annotation (Placement(transformation(extent={{37,27},{53,43}})));
 equation
   assert(V_max > 0, "MotorController: the voltage limit V_max must be positive");
   assert(I_max > 0, "MotorController: the current limit I_max must be positive");
-  connect(F_ref, forceError.u1) annotation (Line(points={{-120,80},{-107.3,80},{-107.3,75},{-94.6,75}}, color={0,0,127}));
-  connect(F_cl, forceError.u2) annotation (Line(points={{-120,30},{-85,30},{-85,65.4}}, color={0,0,127}));
-  connect(forceError.y, force.e) annotation (Line(points={{-76.2,75},{-64.6,75}}, color={0,0,127}));
-  connect(noFeedforward.y, force.u_ff) annotation (Line(points={{-46.2,-20},{-55.4,-20},{-55.4,79.8},{-64.6,79.8}}, color={0,0,127}));
-  connect(force.u, force.u_sat) annotation (Line(points={{-46.2,75},{-55,75},{-55,65.4}}, color={0,0,127}));
-  connect(F_ref, approach.F_ref) annotation (Line(points={{-120,80},{-107.3,80},{-107.3,44.8},{-94.6,44.8}}, color={0,0,127}));
-  connect(F_cl, approach.F_cl) annotation (Line(points={{-120,30},{-107.3,30},{-107.3,35.2},{-94.6,35.2}}, color={0,0,127}));
-  connect(approach.active, force.hold) annotation (Line(points={{-76.2,40},{-70.4,40},{-70.4,70.2},{-64.6,70.2}}, color={0,0,127}));
-  connect(approachSpeed.y, speedReference.u1) annotation (Line(points={{-46.2,40},{-40.4,40},{-40.4,79.8},{-34.6,79.8}}, color={0,0,127}));
-  connect(approach.active, speedReference.u2) annotation (Line(points={{-76.2,40},{-55.4,40},{-55.4,75},{-34.6,75}}, color={0,0,127}));
-  connect(force.u, speedReference.u3) annotation (Line(points={{-46.2,75},{-40.4,75},{-40.4,70.2},{-34.6,70.2}}, color={0,0,127}));
-  connect(speedReference.y, omega_ref) annotation (Line(points={{-16.2,75},{46.9,75},{46.9,0},{110,0}}, color={0,0,127}));
-  connect(speedReference.y, speedError.u1) annotation (Line(points={{-16.2,75},{-4.6,75}}, color={0,0,127}));
-  connect(omega_m, speedError.u2) annotation (Line(points={{-120,-30},{5,-30},{5,65.4}}, color={0,0,127}));
-  connect(speedError.y, speed.e) annotation (Line(points={{13.8,75},{25.4,75}}, color={0,0,127}));
-  connect(forceError.y, friction.e_F) annotation (Line(points={{-76.2,75},{-55.4,75},{-55.4,14.8},{-34.6,14.8}}, color={0,0,127}));
-  connect(F_cl, friction.F_cl) annotation (Line(points={{-120,30},{-77.3,30},{-77.3,10},{-34.6,10}}, color={0,0,127}));
-  connect(omega_m, friction.omega) annotation (Line(points={{-120,-30},{-77.3,-30},{-77.3,5.2},{-34.6,5.2}}, color={0,0,127}));
-  connect(friction.I_ff, frictionOn.u) annotation (Line(points={{-16.2,10},{-4.6,10}}, color={0,0,127}));
-  connect(frictionOn.y, speed.u_ff) annotation (Line(points={{13.8,10},{19.6,10},{19.6,79.8},{25.4,79.8}}, color={0,0,127}));
-  connect(running.y, speed.hold) annotation (Line(points={{13.8,40},{19.6,40},{19.6,70.2},{25.4,70.2}}, color={0,0,127}));
-  connect(speed.u, currentLimit.u) annotation (Line(points={{43.8,75},{55.4,75}}, color={0,0,127}));
-  connect(currentLimit.y, speed.u_sat) annotation (Line(points={{73.8,75},{35,75},{35,65.4}}, color={0,0,127}));
-  connect(currentLimit.y, I_ref) annotation (Line(points={{73.8,75},{91.9,75},{91.9,60},{110,60}}, color={0,0,127}));
-  connect(currentLimit.y, currentError.u1) annotation (Line(points={{73.8,75},{34.6,75},{34.6,-60},{-4.6,-60}}, color={0,0,127}));
-  connect(I_m, currentError.u2) annotation (Line(points={{-120,-80},{5,-80},{5,-69.6}}, color={0,0,127}));
-  connect(currentError.y, current.e) annotation (Line(points={{13.8,-60},{25.4,-60}}, color={0,0,127}));
-  connect(noFeedforward.y, current.u_ff) annotation (Line(points={{-46.2,-20},{-10.4,-20},{-10.4,-55.2},{25.4,-55.2}}, color={0,0,127}));
-  connect(running.y, current.hold) annotation (Line(points={{13.8,40},{19.6,40},{19.6,-64.8},{25.4,-64.8}}, color={0,0,127}));
-  connect(current.u, voltageLimit.u) annotation (Line(points={{43.8,-60},{55.4,-60}}, color={0,0,127}));
-  connect(voltageLimit.y, current.u_sat) annotation (Line(points={{73.8,-60},{35,-60},{35,-69.6}}, color={0,0,127}));
-  connect(voltageLimit.y, V_in) annotation (Line(points={{73.8,-60},{110,-60}}, color={0,0,127}));
+  connect(F_ref, forceError.u1) annotation (Line(points={{-120,80},{-94.6,80}}, color={0,0,127}));
+  connect(F_cl, forceError.u2) annotation (Line(points={{-120,30},{-100,30},{-100,66},{-85,66},{-85,70.4}}, color={0,0,127}));
+  connect(forceError.y, force.e) annotation (Line(points={{-76.2,80},{-69.6,80}}, color={0,0,127}));
+  connect(noFeedforward.y, force.u_ff) annotation (Line(points={{-81.2,100},{-75.4,100},{-75.4,84.8},{-69.6,84.8}}, color={0,0,127}));
+  connect(force.u, force.u_sat) annotation (Line(points={{-51.2,80},{-48,80},{-48,68},{-60,68},{-60,70.4}}, color={0,0,127}));
+  connect(F_ref, approach.F_ref) annotation (Line(points={{-120,80},{-107.3,80},{-107.3,54.8},{-94.6,54.8}}, color={0,0,127}));
+  connect(F_cl, approach.F_cl) annotation (Line(points={{-120,30},{-107.3,30},{-107.3,45.2},{-94.6,45.2}}, color={0,0,127}));
+  connect(approach.active, force.hold) annotation (Line(points={{-76.2,50},{-71,50},{-71,75.2},{-69.6,75.2}}, color={255,0,255}));
+  connect(approachSpeed.y, speedReference.u1) annotation (Line(points={{-46.2,100},{-42.9,100},{-42.9,84.8},{-39.6,84.8}}, color={0,0,127}));
+  connect(approach.active, speedReference.u2) annotation (Line(points={{-76.2,50},{-71,50},{-71,64},{-44,64},{-44,80},{-39.6,80}}, color={255,0,255}));
+  connect(force.u, speedReference.u3) annotation (Line(points={{-51.2,80},{-45.4,80},{-45.4,75.2},{-39.6,75.2}}, color={0,0,127}));
+  connect(speedReference.y, omega_ref) annotation (Line(points={{-21.2,80},{-15,80},{-15,45},{95,45},{95,0},{110,0}}, color={0,0,127}));
+  connect(speedReference.y, speedError.u1) annotation (Line(points={{-21.2,80},{-9.6,80}}, color={0,0,127}));
+  connect(omega_m, speedError.u2) annotation (Line(points={{-120,-30},{-12,-30},{-12,66},{0,66},{0,70.4}}, color={0,0,127}));
+  connect(speedError.y, speed.e) annotation (Line(points={{8.8,80},{20.4,80}}, color={0,0,127}));
+  connect(forceError.y, friction.e_F) annotation (Line(points={{-76.2,80},{-74,80},{-74,30},{-45,30},{-45,24.8},{-39.6,24.8}}, color={0,0,127}));
+  connect(F_cl, friction.F_cl) annotation (Line(points={{-120,30},{-79.8,30},{-79.8,20},{-39.6,20}}, color={0,0,127}));
+  connect(omega_m, friction.omega) annotation (Line(points={{-120,-30},{-79.8,-30},{-79.8,15.2},{-39.6,15.2}}, color={0,0,127}));
+  connect(friction.I_ff, frictionOn.u) annotation (Line(points={{-21.2,20},{-9.6,20}}, color={0,0,127}));
+  connect(frictionOn.y, speed.u_ff) annotation (Line(points={{8.8,20},{14.6,20},{14.6,84.8},{20.4,84.8}}, color={0,0,127}));
+  connect(running.y, speed.hold) annotation (Line(points={{53.8,35},{56,35},{56,66},{17,66},{17,75.2},{20.4,75.2}}, color={255,0,255}));
+  connect(speed.u, currentLimit.u) annotation (Line(points={{38.8,80},{50.4,80}}, color={0,0,127}));
+  connect(currentLimit.y, speed.u_sat) annotation (Line(points={{68.8,80},{72,80},{72,68},{30,68},{30,70.4}}, color={0,0,127}));
+  connect(currentLimit.y, I_ref) annotation (Line(points={{68.8,80},{72,80},{72,60},{110,60}}, color={0,0,127}));
+  connect(currentLimit.y, currentError.u1) annotation (Line(points={{68.8,80},{72,80},{72,-35},{-15,-35},{-15,-60},{-9.6,-60}}, color={0,0,127}));
+  connect(I_m, currentError.u2) annotation (Line(points={{-120,-80},{0,-80},{0,-69.6}}, color={0,0,127}));
+  connect(currentError.y, current.e) annotation (Line(points={{8.8,-60},{20.4,-60}}, color={0,0,127}));
+  connect(noCurrentFeedforward.y, current.u_ff) annotation (Line(points={{8.8,-25},{14.6,-25},{14.6,-55.2},{20.4,-55.2}}, color={0,0,127}));
+  connect(running.y, current.hold) annotation (Line(points={{53.8,35},{56,35},{56,-20},{17,-20},{17,-64.8},{20.4,-64.8}}, color={255,0,255}));
+  connect(current.u, voltageLimit.u) annotation (Line(points={{38.8,-60},{50.4,-60}}, color={0,0,127}));
+  connect(voltageLimit.y, current.u_sat) annotation (Line(points={{68.8,-60},{76,-60},{76,-74},{30,-74},{30,-69.6}}, color={0,0,127}));
+  connect(voltageLimit.y, V_in) annotation (Line(points={{68.8,-60},{110,-60}}, color={0,0,127}));
   annotation (Documentation(info="<html>
 <p><code>orchestrator.closed_loop._motor_step</code> as a block: while the clearance approach is active the
 speed reference is <code>omega_approach</code> and the force controller is held at zero; otherwise it is the
