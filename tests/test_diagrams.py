@@ -4,6 +4,7 @@ connector, no two components on top of each other; `make diagrams` output curren
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 
@@ -62,3 +63,15 @@ def test_committed_svgs_are_what_make_diagrams_draws(class_name):
     for primitive in ("<polyline", "<polygon", "<text"):
         if class_name.endswith(("EHB", "EMB", "EWB")):
             assert primitive in layers["diagram"]
+
+
+@pytest.mark.parametrize("class_name", [c for c in CLASSES if read_class(c).kind != "connector"
+                                        and ".Examples." not in c and not c.startswith("BrakeByWire.Interfaces.")])
+def test_icons_show_the_instance_name_and_real_parameters(class_name):
+    """%name on every placeable icon; every %parameter of an icon Text names a declared parameter."""
+    chain = diagrams.class_chain(class_name)
+    texts = [g.get("textString", "") for source in chain for g in source.icon if g.name == "Text"]
+    keys = [key for text in texts for key in re.findall(r"%(\w+)", text)]
+    declared = {c.name for source in chain for c in source.components}
+    assert "name" in keys, f"{class_name}: the icon shows no %name"
+    assert not [k for k in keys if k != "name" and k not in declared], f"{class_name}: {keys}"

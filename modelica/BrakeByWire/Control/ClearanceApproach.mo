@@ -24,5 +24,6 @@ equation
 the force controller is held at rest. The decision of a sample is remembered at the next one.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="x_0"),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="F_contact=%F_contact", lineColor={0,0,0})}));
 end ClearanceApproach;

@@ -50,5 +50,6 @@ build valve and <code>u_d = 1 - u_b</code> the dump valve; while the force error
 valves are closed (Fig. 5) and the controller keeps running.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="u_b u_d"),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="Ts=%Ts", lineColor={0,0,0})}));
 end EHBController;

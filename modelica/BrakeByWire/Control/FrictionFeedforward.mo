@@ -36,5 +36,6 @@ equation
 (Eq 10d): <code>orchestrator.control.discrete.FrictionFeedforward</code>, operation for operation.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="I_ff"),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="band=%band", lineColor={0,0,0})}));
 end FrictionFeedforward;

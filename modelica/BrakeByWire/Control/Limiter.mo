@@ -13,5 +13,6 @@ equation
 the EHB valve duty ratio in [0, 1]. No event: the signals it limits change only at the samples.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Line(points={{-70,-50},{-30,-50},{30,50},{70,50}}, color={0,0,127}),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="upper=%upper", lineColor={0,0,0})}));
 end Limiter;

@@ -125,5 +125,6 @@ through their anti-windup gains. The matrices are those of
 <code>orchestrator.control.discrete.sampled_controllers</code>, padded with zeros to the orders here.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="F-w-I"),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="Ts=%Ts", lineColor={0,0,0})}));
 end MotorController;

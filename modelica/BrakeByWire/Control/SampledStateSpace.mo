@@ -38,5 +38,6 @@ or to zero when <code>hold</code> was true over the step (the force loop while t
 <code>u_ff</code>, so it is current as soon as new inputs are set.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,60},{90,-60}}, textString="x+=Ax+Be"),
-                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="Ts=%Ts", lineColor={0,0,0})}));
 end SampledStateSpace;

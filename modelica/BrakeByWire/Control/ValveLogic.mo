@@ -17,5 +17,6 @@ equation
 follows the controller, the dump valve its complement; inside the dead band both are closed.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="u_b u_d", lineColor={0,0,127}),
-                   Text(extent={{-100,150},{100,110}}, textString="%name", lineColor={0,0,255})}));
+                   Text(extent={{-100,150},{100,110}}, textString="%name", lineColor={0,0,255}),
+                   Text(extent={{-150,-110},{150,-150}}, textString="deadband=%deadband", lineColor={0,0,0})}));
 end ValveLogic;
