@@ -37,15 +37,13 @@ RUNNER_SOURCE = Path(__file__).parent / "portable" / "cs_runner.c"
 PLANTS = ("EHB", "EMB", "EWB")
 EXAMPLE_OF = {ex.actuator: ex for ex in EXAMPLES.values()}
 STOP_TIME, STEP = 2.0, 1e-3
-WINE_AGREEMENT = 6e-6
-"""win64 under wine against linux64, |F_cl difference| / F_cl peak. Measured 1.5e-7 (EHB), 0 (EMB),
-6.2e-7 (EWB): Windows' C runtime (mingw-w64 / msvcrt) computes pow, exp, tan and cos differently from
-glibc in the last bit, and CVODE, which itself calls pow in its step-size control, turns such
-differences into step-size decisions that differ at the level of its tolerance. The issue's bound of
-1e-9 needs the same math library in both binaries."""
+WINE_AGREEMENT = 1e-9
+"""win64 under wine against linux64, |F_cl difference| / F_cl peak. Measured 0 (bit-equal) for all three
+plants, because both binaries compute pow, exp, log, sin, cos and tan with the same code (libm/); with
+the platforms' own libraries (glibc, mingw-w64/msvcrt) it was 1.5e-7 (EHB), 0 (EMB) and 6.2e-7 (EWB)."""
 SOURCES_BUILD_AGREEMENT = 1e-12
 """Binary compiled from sources/ against the shipped one, every output, |difference| / peak. Measured 0
-(bit-equal: the old glibc symbol versions of the shipped binary compute the same values)."""
+(bit-equal) with CMake and with FMPy for all three plants."""
 OLDEST_GLIBC = (2, 17)
 """The linux64 binaries may need no symbol version newer than this (CentOS 7, manylinux2014); measured
 GLIBC_2.14 (memcpy) at most."""
@@ -74,8 +72,9 @@ def test_every_fmu_holds_both_binaries_its_sources_and_documentation(fmus):
         expected = {"modelDescription.xml", f"binaries/linux64/{name}.so", f"binaries/win64/{name}.dll",
                     "sources/CMakeLists.txt", f"sources/{name}.c", "sources/fmi2_runtime.c",
                     "sources/cosim_cvode.c", "sources/cvode/cvode.h", "sources/sundials/LICENSE",
-                    "sources/sundials/NOTICE", "documentation/index.html",
-                    "documentation/licenses/SUNDIALS-LICENSE.txt", "documentation/licenses/SUNDIALS-NOTICE.txt"}
+                    "sources/sundials/NOTICE", "sources/libm/pow.c", "sources/libm/COPYRIGHT",
+                    "documentation/index.html", "documentation/licenses/SUNDIALS-LICENSE.txt",
+                    "documentation/licenses/SUNDIALS-NOTICE.txt", "documentation/licenses/musl-COPYRIGHT.txt"}
         assert expected <= members, f"{name} lacks {sorted(expected - members)}"
         c_files = sorted(m.removeprefix("sources/") for m in members if m.startswith("sources/") and m.endswith(".c"))
         root = _description(fmu)
@@ -90,7 +89,7 @@ def test_model_description_carries_the_metadata(fmus):
         root = _description(fmu)
         assert root.get("version") == project["version"], name
         assert root.get("author") and root.get("copyright") and root.get("description"), name
-        assert project["license"]["text"] in root.get("license") and "BSD-3-Clause" in root.get("license"), name
+        assert all(text in root.get("license") for text in (project["license"]["text"], "BSD-3-Clause", "musl")), name
         generated = root.get("generationDateAndTime")
         assert generated != GENERATION_TIME_PLACEHOLDER and re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", generated)
         assert datetime.datetime.fromisoformat(generated) <= datetime.datetime.now(datetime.timezone.utc)

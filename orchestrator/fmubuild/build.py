@@ -19,7 +19,7 @@ from .errors import BuildError
 from .frontend import load_flat_model
 from .omc import build_with_omc, find_omc
 from .platforms import DEFAULT_PLATFORMS, Platform, check_toolchains
-from .sources import RUNTIME_DIR, SUNDIALS_DIR
+from .sources import LIBM_DIR, RUNTIME_DIR, SUNDIALS_DIR
 
 BACKEND_DIR = Path(__file__).parent
 REPOSITORY = BACKEND_DIR.parents[1]
@@ -107,7 +107,7 @@ def _binary_inputs() -> list[Path]:
     packaging = [BACKEND_DIR / name for name in ("package.py", "platforms.py", "sources.py", "documentation.py",
                                                  "metadata.py", "glibc_symbols.h")]
     return ([p for p in RUNTIME_DIR.iterdir() if p.suffix in (".c", ".h")]
-            + [p for p in SUNDIALS_DIR.rglob("*") if p.is_file()] + packaging
+            + [p for d in (SUNDIALS_DIR, LIBM_DIR) for p in d.rglob("*") if p.is_file()] + packaging
             + [REPOSITORY / "orchestrator" / "parameters.py", REPOSITORY / "pyproject.toml"])
 
 

@@ -20,9 +20,8 @@ CHECKS = (
     "model (scipy Radau) within 0.5 % of each output's peak over 2 s of step inputs "
     "(tests/test_fmu_runs.py); they also run in libcosim.",
     "The win64 binary of each plant, loaded by a mingw-compiled master under wine 8.0 (not on Windows "
-    "itself), gives the clamp force F_cl of the linux64 binary to 6e-6 of its peak over 2 s of "
-    "Co-Simulation (measured at most 6.2e-7: Windows' C runtime rounds pow, exp, tan and cos differently "
-    "in the last bit; tests/test_fmu_portable.py, skipped where wine cannot run).",
+    "itself), gives the clamp force F_cl of the linux64 binary to 1e-9 of its peak over 2 s of "
+    "Co-Simulation (measured: bit-equal; tests/test_fmu_portable.py, skipped where wine cannot run).",
     "Building sources/ with CMake and with FMPy's build_platform_binary gives the same results as the "
     "shipped linux64 binary to 1e-12 (tests/test_fmu_portable.py).",
     "The linux64 binary needs no glibc symbol newer than GLIBC_2.17 (measured GLIBC_2.14) and only libc "
@@ -104,6 +103,9 @@ root finding on the event indicators, relative tolerance from <code>fmi2SetupExp
 is given). CVODE is compiled into the binaries and its sources are in <code>sources/sundials</code>; it is
 distributed under the BSD 3-Clause license of Lawrence Livermore National Security and Southern Methodist
 University: <a href="licenses/SUNDIALS-LICENSE.txt">LICENSE</a>, <a href="licenses/SUNDIALS-NOTICE.txt">NOTICE</a>.</p>
+<p>pow, exp, log, sin, cos and tan are musl's (1.2.3, MIT: <a href="licenses/musl-COPYRIGHT.txt">COPYRIGHT</a>),
+compiled into the binaries from <code>sources/libm</code>, so that every platform computes them alike and the
+binaries give the same results bit for bit.</p>
 <h2>Platforms and sources</h2>
 <p>Binaries: {binaries}. <code>sources/</code> holds everything needed to compile the FMU elsewhere
 (the model, the FMI runtime, CVODE and a <code>CMakeLists.txt</code>; the files of <code>&lt;SourceFiles&gt;</code>

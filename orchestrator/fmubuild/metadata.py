@@ -14,7 +14,8 @@ from pathlib import Path
 PYPROJECT = Path(__file__).parents[2] / "pyproject.toml"
 AUTHOR = "BrakeByWire contributors"
 COPYRIGHT = ("Copyright (c) BrakeByWire contributors; CVODE (SUNDIALS 7.1.1): Copyright (c) 2002-2024, "
-             "Lawrence Livermore National Security and Southern Methodist University")
+             "Lawrence Livermore National Security and Southern Methodist University; math functions of musl: "
+             "Copyright (c) 2005-2020 Rich Felker, et al.")
 SUNDIALS_LICENSE = "BSD-3-Clause"
 GENERATION_TIME_PLACEHOLDER = "1970-01-01T00:00:00Z"
 
@@ -28,7 +29,8 @@ def project_license() -> str:
     """The project's license (pyproject.toml) and CVODE's, as modelDescription's ``license``."""
     own = tomllib.loads(PYPROJECT.read_text())["project"]["license"]["text"]
     return (f"{own} (model and FMI runtime); the CVODE subset of SUNDIALS in sources/sundials and in the "
-            f"binaries: {SUNDIALS_LICENSE} (documentation/licenses/SUNDIALS-LICENSE.txt)")
+            f"binaries: {SUNDIALS_LICENSE} (documentation/licenses/SUNDIALS-LICENSE.txt); musl's pow, exp, log, "
+            f"sin, cos and tan in sources/libm and in the binaries: MIT (documentation/licenses/musl-COPYRIGHT.txt)")
 
 
 def attributes() -> dict[str, str]:

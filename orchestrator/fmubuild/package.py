@@ -2,10 +2,10 @@
 
 Everything is compiled from the sources/ tree the FMU ships (``sources.stage_sources``), with that
 tree as the only include directory, so the shipped sources are exactly what was compiled. The
-SUNDIALS files are the same for every model: they are compiled once per platform and digest (of
-the files, the compiler and its flags) into a static archive in ``SUNDIALS_CACHE`` (build/ of the
-repository, which ``make clean`` removes), which each model's shared library links; only the
-fmi2* functions are exported. The FMU is written beside
+SUNDIALS and libm files are the same for every model: they are compiled once per platform and
+digest (of the files, the compiler and its flags) into a static archive in ``LIBRARY_CACHE``
+(build/ of the repository, which ``make clean`` removes), which each model's shared library links
+ahead of the system's libm; only the fmi2* functions are exported. The FMU is written beside
 its destination and renamed into place, so an FMU in fmus/ is always complete.
 """
 from __future__ import annotations
@@ -22,12 +22,13 @@ from pathlib import Path
 
 from .errors import BuildError
 from .platforms import GLIBC_SYMBOLS_HEADER, Platform
-from .sources import RUNTIME_SOURCES, SUNDIALS_DIR, SUNDIALS_NOTICES, SUNDIALS_SOURCES, model_source_name
+from .sources import (LIBM_DIR, RUNTIME_SOURCES, SUNDIALS_DIR, SUNDIALS_NOTICES, THIRD_PARTY_SOURCES,
+                      model_source_name)
 
 OPTIMIZATION = ("-O2", "-std=c99")
 WARNING_FLAGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror")
-"""For the generated model and the runtime; the vendored SUNDIALS files compile with its own defaults."""
-SUNDIALS_CACHE = Path(__file__).parents[2] / "build" / "sundials"
+"""For the generated model and the runtime; the vendored SUNDIALS and musl files compile with their own defaults."""
+LIBRARY_CACHE = Path(__file__).parents[2] / "build" / "third-party"
 ZIP_DATE = (2020, 1, 1, 0, 0, 0)
 """Date of every archive member, so that equal contents give equal FMU bytes."""
 
@@ -44,29 +45,29 @@ def _compiler_version(compiler: str) -> str:
     return subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout
 
 
-def _sundials_archive(platform: Platform, sources_dir: Path, cache_dir: Path) -> Path:
-    """The static archive of the SUNDIALS files for ``platform``, compiled once per digest."""
+def _third_party_archive(platform: Platform, sources_dir: Path, cache_dir: Path) -> Path:
+    """The static archive of the SUNDIALS and libm files for ``platform``, compiled once per digest."""
     hasher = hashlib.sha256(" ".join((_compiler_version(platform.compiler), *platform.compile_flags,
                                       *OPTIMIZATION)).encode())
-    for name in SUNDIALS_SOURCES:
+    for name in THIRD_PARTY_SOURCES:
         hasher.update(name.encode())
-    for path in sorted(p for p in SUNDIALS_DIR.rglob("*") if p.is_file()) + [GLIBC_SYMBOLS_HEADER]:
+    for path in sorted(p for d in (SUNDIALS_DIR, LIBM_DIR) for p in d.rglob("*") if p.is_file()) + [GLIBC_SYMBOLS_HEADER]:
         hasher.update(path.read_bytes())
-    archive = cache_dir / f"sundials-{platform.name}-{hasher.hexdigest()[:16]}.a"
+    archive = cache_dir / f"third-party-{platform.name}-{hasher.hexdigest()[:16]}.a"
     if archive.is_file():
         return archive
     cache_dir.mkdir(parents=True, exist_ok=True)
-    objects_dir = Path(tempfile.mkdtemp(prefix=f".sundials-{platform.name}-", dir=cache_dir))
+    objects_dir = Path(tempfile.mkdtemp(prefix=f".objects-{platform.name}-", dir=cache_dir))
     try:
         def compile_one(name: str) -> Path:
-            obj = objects_dir / (Path(name).stem + ".o")
+            obj = objects_dir / (name.replace("/", "_").removesuffix(".c") + ".o")
             _run([platform.compiler, "-c", *OPTIMIZATION, *platform.compile_flags, "-I.", "-o", str(obj), name],
-                 f"SUNDIALS for {platform.name}", sources_dir)
+                 f"SUNDIALS and libm for {platform.name}", sources_dir)
             return obj
         with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-            objects = list(pool.map(compile_one, SUNDIALS_SOURCES))
+            objects = list(pool.map(compile_one, THIRD_PARTY_SOURCES))
         partial = objects_dir / archive.name
-        _run([platform.archiver, "rcs", str(partial), *map(str, objects)], f"SUNDIALS for {platform.name}",
+        _run([platform.archiver, "rcs", str(partial), *map(str, objects)], f"SUNDIALS and libm for {platform.name}",
              sources_dir)
         os.replace(partial, archive)
     finally:
@@ -76,7 +77,7 @@ def _sundials_archive(platform: Platform, sources_dir: Path, cache_dir: Path) ->
 
 def compile_binary(platform: Platform, sources_dir: Path, model_identifier: str, output: Path, where: str) -> None:
     """Compile the model and the runtime of ``sources_dir`` for ``platform`` and link them into ``output``."""
-    archive = _sundials_archive(platform, sources_dir, SUNDIALS_CACHE)
+    archive = _third_party_archive(platform, sources_dir, LIBRARY_CACHE)
     _run([platform.compiler, "-shared", *OPTIMIZATION, *platform.compile_flags, *WARNING_FLAGS, "-I.",
           "-o", str(output), model_source_name(model_identifier), *RUNTIME_SOURCES, str(archive),
           *platform.link_flags], where, sources_dir)
@@ -106,6 +107,7 @@ def write_fmu(destination: Path, model_description: bytes, binaries: dict[str, P
             add(archive, "documentation/index.html", documentation.encode())
             for name in SUNDIALS_NOTICES:
                 add(archive, f"documentation/licenses/SUNDIALS-{name}.txt", (SUNDIALS_DIR / name).read_bytes())
+            add(archive, "documentation/licenses/musl-COPYRIGHT.txt", (LIBM_DIR / "COPYRIGHT").read_bytes())
         os.chmod(temporary, 0o644)
         os.replace(temporary, destination)
     finally:

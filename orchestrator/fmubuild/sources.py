@@ -9,6 +9,8 @@ importers such as FMPy assume):
 * the CVODE subset of SUNDIALS 7.1.1 (``sundials/README.md``): its public headers in ``cvode/``,
   ``nvector/``, ``sundials/``, ``sunlinsol/``, ``sunmatrix/``, ``sunnonlinsol/``, its sources and
   private headers in ``sundials/src/``, its LICENSE and NOTICE in ``sundials/``;
+* musl's pow, exp, log, sin, cos and tan in ``libm/`` (``libm/README.md``), so that every platform
+  computes them alike;
 * ``CMakeLists.txt``, which builds the shared library into ``binaries/<platform>``.
 
 ``<SourceFiles>`` of modelDescription.xml lists the .c files, the model's first.
@@ -30,6 +32,11 @@ SUNDIALS_SOURCE_PREFIX = "sundials/src/"
 SUNDIALS_SOURCES = tuple(SUNDIALS_SOURCE_PREFIX + p.name for p in sorted((SUNDIALS_DIR / "src").glob("*.c")))
 """The SUNDIALS .c files, as paths in sources/ (compiled once per platform into an archive)."""
 SUNDIALS_NOTICES = ("LICENSE", "NOTICE")
+LIBM_DIR = PACKAGE_DIR / "libm"
+"""musl's pow, exp, log, sin, cos, tan with the helpers they need; COPYRIGHT (MIT)."""
+LIBM_SOURCES = tuple(f"libm/{p.name}" for p in sorted(LIBM_DIR.glob("*.c")))
+THIRD_PARTY_SOURCES = SUNDIALS_SOURCES + LIBM_SOURCES
+"""The .c files that are the same for every model (compiled once per platform into an archive)."""
 
 
 def model_source_name(model_identifier: str) -> str:
@@ -38,7 +45,7 @@ def model_source_name(model_identifier: str) -> str:
 
 def source_files(model_identifier: str) -> list[str]:
     """The files of ``<SourceFiles>``: every .c file of sources/ (paths relative to it)."""
-    return [model_source_name(model_identifier), *RUNTIME_SOURCES, *SUNDIALS_SOURCES]
+    return [model_source_name(model_identifier), *RUNTIME_SOURCES, *THIRD_PARTY_SOURCES]
 
 
 def shared_files() -> dict[str, Path]:
@@ -51,6 +58,8 @@ def shared_files() -> dict[str, Path]:
         files[SUNDIALS_SOURCE_PREFIX + path.name] = path
     for name in (*SUNDIALS_NOTICES, "README.md"):
         files[f"sundials/{name}"] = SUNDIALS_DIR / name
+    for path in sorted(LIBM_DIR.iterdir()):
+        files[f"libm/{path.name}"] = path
     return files
 
 
@@ -58,8 +67,9 @@ def cmake_lists(model_identifier: str) -> str:
     """CMakeLists.txt of sources/: the shared library, installed into binaries/<FMI 2.0 platform> beside sources/."""
     listed = "\n".join(f"  {name}" for name in source_files(model_identifier))
     return f"""\
-# Builds the FMU's binary from these sources: the model, BrakeByWire's FMI 2.0 runtime and CVODE
-# (SUNDIALS 7.1.1, BSD-3-Clause: sundials/LICENSE). Any C99 compiler; for example
+# Builds the FMU's binary from these sources: the model, BrakeByWire's FMI 2.0 runtime, CVODE
+# (SUNDIALS 7.1.1, BSD-3-Clause: sundials/LICENSE) and musl's pow, exp, log, sin, cos and tan
+# (MIT: libm/COPYRIGHT). Any C99 compiler; for example
 #   cmake -S sources -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build --config Release
 #   cmake --install build --config Release   # into binaries/<platform> beside sources/
 cmake_minimum_required(VERSION 3.15)
