@@ -45,12 +45,18 @@ def test_recorded_signals_have_units_and_respect_the_limits(actuator):
         assert np.max(np.abs(f["I_ref [A]"])) <= 25.0
 
 
+TRAPEZOID_AGREEMENT = 1e-3
+"""E_usage (the plant's own integral of P_usage) against the trapezoid rule over the recorded 50 us
+samples, relative. Measured 8.4e-5 for the EMB (EHB 2.9e-5, EWB 1.0e-5): the trapezoid's own error on
+that grid; the bound is about ten times."""
+
+
 def test_energy_metrics_follow_the_recorded_power():
     result = initial_step("EMB")
     f = result.frame
     m = metrics(result)
     t, P = f["time [s]"].to_numpy(), f["P_usage [W]"].to_numpy()
-    assert math.isclose(m.E_usage_J, np.trapezoid(P, t), rel_tol=0.02)
+    assert math.isclose(m.E_usage_J, np.trapezoid(P, t), rel_tol=TRAPEZOID_AGREEMENT)
     assert m.E_drawn_J >= m.E_usage_J - 1e-9
     assert m.max_power_W == pytest.approx(np.max(P))
 

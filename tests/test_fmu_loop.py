@@ -2,21 +2,23 @@
 
 Reference: closed_loop.run with the FMU plant and the Python controllers (FMUPlant). Both runs use
 the same plant FMU; only the controllers differ (Python blocks against BrakeByWire.Control compiled
-to an FMU), so the criterion is issue 4's 0.5 % of peak for F_cl, P_usage, E_usage and the measured
-signals over the full 2 s, 10 kN step of each initial set. Measured: below 1e-6 of peak in every
-signal (EHB P_cyl 8e-7, EWB I_ref 7e-8, EMB 1e-10: rounding, as the FMU sums the padded matrix
-products in another order than numpy).
+to an FMU), so F_cl, P_usage, E_usage and the measured signals over the full 2 s, 10 kN step of each
+initial set agree to rounding: measured at most 8.4e-7 of peak (EHB P_cyl; EHB F_cl 1.6e-7, EWB I_m
+5.0e-8, EMB 7.2e-10), as the FMU sums the padded matrix products in another order than numpy and the
+EWB's unstable speed controller and the EHB's valve switching amplify it. TOLERANCE is ten times that.
 
 SSP: the exported archive (BrakeByWire.Control.ForceReference as the F_ref source) validates against
 the SSP 1.0 schemas and runs in libcosim over SSP_HORIZON (FMPy's own fmpy.ssp.simulate_ssp is no
 alternative: it applies only a parameter set passed to it, not the SSD's ParameterBindings).
 libcosim's fixed-step algorithm is Jacobi (outputs are exchanged after all FMUs stepped), so the
 controller's feed-through sees the measurements one sample late (orchestrator/ssp.py); the clamp
-force and the energy still agree with the all-FMU loop within 0.1 % of peak (measured over 2 s: F_cl
-EHB 9.6e-4 step / 1.3e-4 ramp, EMB 4e-7, EWB 5e-6 / 3e-5; E_usage at most 5.7e-4). Switching
-instants move by that sample, though: the EHB's valves at the dead band's edge and the EWB's
-hand-over at first contact, which moves the instantaneous power P_usage (EHB up to 97 % of peak at those
-samples) and the EWB's ramp current I_m (45 %) there; so F_cl and E_usage are compared, not P_usage.
+force and the energy then differ from the all-FMU loop by what that sample costs, which depends on
+the actuator. Measured over 2 s (F_cl / E_usage as fractions of peak): EHB step 9.6e-4 / 5.7e-4,
+EHB ramp 1.3e-4 / 1.3e-4, EMB step 4.0e-7 / 6.8e-7, EMB ramp 3.9e-7 / 9.2e-7, EWB step 2.9e-6 /
+1.8e-5, EWB ramp 7.7e-7 / 2.4e-6; SSP_TOLERANCE is about ten times the largest per actuator.
+Switching instants move by that sample, though: the EHB's valves at the dead band's edge and the
+EWB's hand-over at first contact, which moves the instantaneous power P_usage (EHB 93-97 % of peak
+at those samples, EWB 5 %) there; so F_cl and E_usage are compared, not P_usage.
 """
 from __future__ import annotations
 
@@ -33,8 +35,11 @@ from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS, build
 from orchestrator.parameters import parameter_set
 from orchestrator.scenarios import SCENARIOS, Scenario
 
-TOLERANCE = 0.005
-"""Largest deviation as a fraction of the reference's peak (issue 4: 0.5 %)."""
+TOLERANCE = 1e-5
+"""Largest deviation of the all-FMU loop from the FMU plant with Python controllers, as a fraction of
+the reference's peak (measured at most 8.4e-7, see above)."""
+SSP_TOLERANCE = {"EHB": 1e-2, "EMB": 1e-5, "EWB": 2e-4}
+"""Largest deviation of libcosim's run from the all-FMU loop, F_cl and E_usage (measured above)."""
 SIGNALS = {"EMB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m", "V_in"],
            "EWB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m", "V_in"],
            "EHB": ["F_cl", "P_usage", "E_usage", "P_cyl", "u_b", "u_d"]}
@@ -78,7 +83,7 @@ def test_all_fmu_loop_matches_the_fmu_plant_with_python_controllers(fmu_director
     assert len(frame) == len(reference) == 40001
     for signal in SIGNALS[actuator]:
         value = deviation(column(frame, signal), column(reference, signal))
-        assert value < TOLERANCE, f"{actuator} {signal}: {value:.3%} of peak"
+        assert value < TOLERANCE, f"{actuator} {signal}: {value:.3g} of peak"
     assert abs(column(frame, "F_cl")[-1] - 10e3) < 0.02 * 10e3, "the step settles within 2 %"
 
 
@@ -111,7 +116,7 @@ def test_ssp_export_runs_in_libcosim_like_the_all_fmu_loop(fmu_directory, all_fm
         all_fmu = fmu_loop.run(actuator, parameter_set(actuator, "initial"), ramp, fmu_directory=fmu_directory).frame
     for signal in ("F_cl", "E_usage"):
         value = deviation(column(frame, signal), column(all_fmu, signal)[:n])
-        assert value < TOLERANCE, f"{actuator} {scenario} {signal} in libcosim: {value:.3%} of peak"
+        assert value < SSP_TOLERANCE[actuator], f"{actuator} {scenario} {signal} in libcosim: {value:.3g} of peak"
     assert abs(column(frame, "F_cl")[-1] - 10e3) < 0.02 * 10e3, "the step settles within 2 % in libcosim too"
 
 

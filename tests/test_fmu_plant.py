@@ -28,8 +28,11 @@ from orchestrator.stiff import IntegrationError
 from test_closed_loop import initial_step
 
 ACTUATOR_TARGETS_NAMES = [target.name for target in ACTUATOR_TARGETS]
-TOLERANCE = 0.01
-"""Largest deviation, as a fraction of the reference's peak (issue 4: 1 %)."""
+TOLERANCE = {"F_cl": 4e-4, "P_usage": 2e-3, "E_usage": 6e-5, "P_cyl": 2e-3, "I_m": 3.5e-3, "omega_m": 3e-4}
+"""Largest deviation per signal, as a fraction of the reference's peak: ten times the largest measured
+over the three initial steps. Measured: F_cl 3.6e-5 (EHB), P_usage 2.1e-4 (EWB), E_usage 5.7e-6 (EMB),
+P_cyl 1.8e-4, I_m 3.3e-4 (EWB), omega_m 3.0e-5 (EMB). The FMU's CVODE scales its absolute tolerances
+by the state nominals: a change of nominals moves these figures."""
 SIGNALS = {"EMB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m"],
            "EWB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m"],
            "EHB": ["F_cl", "P_usage", "E_usage", "P_cyl"]}
@@ -62,11 +65,11 @@ def pointwise(fmu: np.ndarray, reference: np.ndarray) -> float:
 
 
 @pytest.mark.parametrize("actuator", ["EHB", "EMB", "EWB"])
-def test_fmu_plant_closed_loop_matches_the_reference_within_1_percent(plants, actuator):
+def test_fmu_plant_closed_loop_matches_the_reference(plants, actuator):
     fmu, reference = fmu_step(plants[actuator]), initial_step(actuator)
     for signal in SIGNALS[actuator]:
         deviation = pointwise(column(fmu, signal), column(reference, signal))
-        assert deviation < TOLERANCE, f"{actuator} {signal}: {deviation:.2%} of peak"
+        assert deviation < TOLERANCE[signal], f"{actuator} {signal}: {deviation:.3g} of peak"
 
 
 def test_bad_input_names_what_to_do(plants, tmp_path):

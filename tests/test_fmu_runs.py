@@ -30,7 +30,14 @@ TEST_TARGETS = (Target("MassSpringDamper", "FmuTests.MassSpringDamper"),
                 Target("InitialEquation", "FmuTests.InitialEquation"),
                 Target("Saturation", "FmuTests.Saturation"))
 EXAMPLE_OF = {ex.actuator: ex for ex in EXAMPLES.values()}
-TOLERANCE_OF_PEAK = 0.005
+TOLERANCE_OF_PEAK = {"F_cl": 4e-5, "E_usage": 4e-5, "P_cyl": 1.5e-5, "P_usage": 2.5e-3, "I_m": 2.5e-3,
+                     "omega_m": 4.5e-3}
+"""Largest deviation from the reference model per signal, as a fraction of the reference's peak: ten
+times the largest measured over Model Exchange (CVODE rtol 1e-8), Co-Simulation (every parameter set,
+step and ramp, 1 ms and 0.1/10 ms communication steps). Measured: F_cl 3.8e-6, E_usage 3.4e-6,
+P_cyl 1.4e-6, P_usage 2.2e-4, I_m 2.2e-4, omega_m 4.3e-4 (the largest three all EMB paper_nl, where the
+motor sticks and slips). CVODE scales its absolute tolerances by the state nominals: a change of
+nominals (fmubuild) moves these figures; re-measure with the tests' own comparisons."""
 
 
 @pytest.fixture(scope="module")
@@ -139,7 +146,7 @@ def test_model_exchange_matches_the_reference(actuator_fmus, actuator):
     run = {"time": result["time"], **{s: result[s] for s in signals}}
     expected = reference.simulate(actuator, example.inputs, 2.0, dt_out=1e-3, breakpoints=example.inputs.breakpoints)
     for deviation in deviations(pd.DataFrame(run), expected, signals):
-        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK, deviation
+        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK[deviation.signal], deviation
 
 
 def test_libcosim_loads_and_steps_every_actuator(actuator_fmus):
@@ -203,7 +210,7 @@ def test_cosimulation_matches_the_reference(actuator_fmus, actuator, parameter_s
     assert expected["F_cl [N]"].max() > 1e3, "the input must drive the actuator into contact"
     run = cosimulate(actuator_fmus[actuator], inputs, 2.0, step=1e-3, parameters=values, outputs=signals)
     for deviation in deviations(run, expected, signals):
-        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK, deviation
+        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK[deviation.signal], deviation
 
 
 # ------------------------------------------------------------------------------------------ small models
@@ -286,4 +293,4 @@ def test_cosimulation_accuracy_does_not_depend_on_the_communication_step(actuato
     expected = reference.simulate("EHB", example.inputs, 1.2, dt_out=1e-2, breakpoints=example.inputs.breakpoints)
     run = cosimulate(actuator_fmus["EHB"], example.inputs, 1.2, step=step, outputs=signals)
     for deviation in deviations(run, expected, signals):
-        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK, deviation
+        assert deviation.fraction_of_peak < TOLERANCE_OF_PEAK[deviation.signal], deviation

@@ -10,6 +10,11 @@ from orchestrator.reference import equations
 
 from conftest import reference_run, rumoca_run
 
+TOLERANCE_OF_PEAK = 3e-6
+"""Largest deviation of any output as a fraction of the reference's peak. Measured (rumoca 0.10.2 BDF
+at rtol 1e-8 against scipy's Radau, both pinned): at most 2.8e-7 (EMB omega_m; EHB E_usage 2.7e-7,
+every other output below 1.7e-7); a different solver version may move it, the bound is ten times."""
+
 
 def column(frame, name):
     return next(c for c in frame.columns if c.split(" [")[0] == name)
@@ -25,10 +30,10 @@ def test_examples_drive_the_same_inputs(example):
 
 
 @pytest.mark.parametrize("example", sorted(EXAMPLES))
-def test_rumoca_matches_reference_within_1pct_of_peak(example):
+def test_rumoca_matches_reference_within_3e_6_of_peak(example):
     ex, model, ref = EXAMPLES[example], rumoca_run(example), reference_run(example)
     assert ref["F_cl [N]"].max() > 1e3, "the example must drive the actuator into contact"
     for name, _ in equations(ex.actuator).outputs:
         ours, theirs = model[f"{ex.instance}.{name}"].to_numpy(), ref[column(ref, name)].to_numpy()
         deviation = np.max(np.abs(ours - theirs)) / np.max(np.abs(theirs))
-        assert deviation < 0.01, f"{example} {name}: largest deviation {deviation:.3%} of the peak"
+        assert deviation < TOLERANCE_OF_PEAK, f"{example} {name}: largest deviation {deviation:.3g} of the peak"

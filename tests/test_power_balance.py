@@ -10,6 +10,10 @@ from orchestrator.examples import EXAMPLES
 
 from conftest import rumoca_run
 
+LARGEST_RESIDUAL = 4e-3
+"""Residual as a fraction of the energy moved (powers integrated by the trapezoid rule on rumoca's
+0.1 ms output grid). Measured: 4.0e-4 (EHB), 1.3e-4 (EMB), 5.0e-5 (EWB); the bound is ten times the largest."""
+
 
 @pytest.mark.parametrize("example", sorted(EXAMPLES))
 def test_energy_from_sources_equals_stored_plus_lost(example):
@@ -22,7 +26,7 @@ def test_energy_from_sources_equals_stored_plus_lost(example):
     scale = max(np.max(np.abs(source)), np.max(np.abs(stored + lost)))
     assert scale > 0.1, f"{example}: too little energy moves to check a balance ({scale} J)"
     residual = np.max(np.abs(source - stored - lost)) / scale
-    assert residual < 0.005, f"{example}: power-balance residual {residual:.3%} of the energy delivered"
+    assert residual < LARGEST_RESIDUAL, f"{example}: power-balance residual {residual:.3%} of the energy delivered"
 
 
 def test_balance_detects_a_missing_loss():
