@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from orchestrator import bench
 
 EVALUATION_FIELDS = {"actuator", "path", "median_s", "min_s", "max_s", "runs", "speedup_vs_reference"}
@@ -22,10 +24,13 @@ def test_bench_records_have_the_promised_fields_and_make_a_table():
     for record in results["evaluation"]:
         assert EVALUATION_FIELDS <= record.keys()
         assert 0 < record["min_s"] <= record["median_s"] <= record["max_s"]
-    # The default path is the fast one, and every path is timed against the same reference.
+    # Every path's speed-up is the reference's median time over its own (the default path, the fast
+    # one, is faster than the reference).
     by_path = {r["path"]: r for r in results["evaluation"]}
-    assert by_path["reference"]["speedup_vs_reference"] == 1.0
-    assert by_path["fast"]["median_s"] < by_path["reference"]["median_s"]
+    for record in results["evaluation"]:
+        expected = by_path["reference"]["median_s"] / record["median_s"]
+        assert record["speedup_vs_reference"] == pytest.approx(expected, rel=1e-12), record["path"]
+    assert by_path["fast"]["speedup_vs_reference"] > 1.0
 
     assert {(r["workers"], r["backend"]) for r in results["throughput"]} == {(1, "processes"), (2, "processes"),
                                                                                (2, "dask")}

@@ -25,6 +25,54 @@ def kind_of(class_name: str) -> tuple[bool, str]:
     return bool(match.group(1)), match.group(2)
 
 
+TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|//[^\n]*|/\*.*?\*/|\w+|\S', re.DOTALL)
+PREFIXES = {"encapsulated", "partial", "final", "expandable", "operator", "pure", "impure", "redeclare",
+            "replaceable", "inner", "outer"}
+KEYWORDS = {"model", "block", "connector", "package", "class", "record", "function", "type"}
+
+
+def tokens(text: str) -> list[str]:
+    """Modelica tokens of ``text``: string literals whole, comments dropped."""
+    return [t for t in TOKEN.findall(text) if not t.startswith(("//", "/*"))]
+
+
+def parsed_header(text: str) -> tuple[str, str, str | None, list[str]]:
+    """(keyword, name, description or None, tokens of the class's own annotation) of the class a
+    file defines, read from its tokens: after `within ...;` the prefixes, the keyword and the name;
+    the description is the string that follows the name (long form) or ends the short form
+    `= type(modifiers) "description"`, outside any parentheses; the annotation is the last one at
+    the class's level (just before `end <name>;`, or before `;` in the short form)."""
+    t = tokens(text)
+    if t[0] == "within":
+        t = t[t.index(";") + 1:]
+    i = 0
+    while t[i] in PREFIXES:
+        i += 1
+    assert t[i] in KEYWORDS, f"no class keyword at {t[i]!r}"
+    keyword, name, rest = t[i], t[i + 1], t[i + 2:]
+    description = None
+    if rest[0].startswith('"'):
+        description = rest[0]
+    elif rest[0] == "=":
+        depth = 0
+        for j, tok in enumerate(rest):
+            depth += {"(": 1, ")": -1, "{": 1, "}": -1}.get(tok, 0)
+            if depth == 0 and (tok == ";" or tok == "annotation"):
+                break
+            if depth == 0 and tok.startswith('"'):
+                description = tok
+    body = rest[:len(rest) - rest[::-1].index("end")] if "end" in rest else rest
+    annotation = body[len(body) - body[::-1].index("annotation") - 1:] if "annotation" in body else []
+    return keyword, name, description and description[1:-1], annotation
+
+
+def flat_description(class_name: str) -> str | None:
+    """The class description rumoca's flattened model carries (`class <Name> "description"`)."""
+    flat = modelica.load(class_name).codegen("flat-modelica").files[0].content
+    head = tokens(flat.split("\n", 1)[0])
+    return head[2][1:-1] if len(head) > 2 and head[2].startswith('"') else None
+
+
 def test_every_file_parses():
     for file in sorted((ROOT / "BrakeByWire").rglob("*.mo")):
         errors = [d.message for d in rumoca.validate(str(file)) if d.level == "error"]
@@ -44,12 +92,12 @@ def test_msl_style_layout():
         text = modelica.class_file(name).read_text()
         parent = name.rpartition(".")[0]
         assert text.startswith(f"within {parent};"), f"{name}: within clause must name {parent!r}"
-        match = HEADER.search(text)
-        assert match.group(3) == name.split(".")[-1], f"{name}: file holds class {match.group(3)}"
-        assert match.group(4) == '"' or '"' in text.splitlines()[1], f"{name}: class has no description string"
+        keyword, class_name, description, annotation = parsed_header(text)
+        assert class_name == name.split(".")[-1], f"{name}: file holds class {class_name}"
+        assert description and description.strip(), f"{name}: class has no description string"
         assert "Icon(" in text or "extends BrakeByWire.Icons." in text, f"{name}: no Icon annotation"
-        if match.group(2) != "connector" or "Documentation" in text:
-            assert "Documentation(" in text or match.group(2) == "connector", f"{name}: no Documentation annotation"
+        if keyword != "connector":      # the MSL's connectors carry a description; Documentation is optional
+            assert "Documentation" in annotation, f"{name}: no Documentation in the class annotation"
         if ".Examples." in name:
             assert "experiment(" in text, f"{name}: an example needs an experiment annotation"
 
@@ -83,6 +131,8 @@ def test_every_parameter_has_a_description_and_no_msl():
 @pytest.mark.parametrize("name", [c for c in CLASSES if kind_of(c)[1] not in ("package", "connector")])
 def test_class_flattens(name):
     partial, _ = kind_of(name)
+    assert flat_description(name) == parsed_header(modelica.class_file(name).read_text())[2], \
+        f"{name}: the description read from the file is not the one rumoca reads"
     info = modelica.load(name).structure()
     if not partial:
         assert info.is_balanced, f"{name}: {info.n_equations} equations for {info.n_unknowns} unknowns"

@@ -1,4 +1,6 @@
-"""`make optimize QUICK=1` end to end: tables, figures, report; same seed same tables; resume."""
+"""`make optimize QUICK=1` end to end: tables, figures, report; the optimization's claims on the quick
+budget against their regression pins (tests/pins/optimization_quick.json, rewritten only by
+tests/pins/update.py); same seed same tables; resume."""
 
 from __future__ import annotations
 
@@ -8,10 +10,15 @@ import shutil
 import pandas as pd
 import pytest
 
+from orchestrator.objectives import objective
 from orchestrator.optimize import run_optimizations
+from orchestrator.parameters import parameter_set
 
-ACTUATORS = ("EHB", "EMB")
-"""Two actuators keep the test short; the third runs the same code."""
+from pins.update import OPTIMIZATION_PINS
+
+ACTUATORS = ("EHB", "EMB", "EWB")
+PIN_TOLERANCE = 0.005
+"""Relative, for every pinned cost and energy ratio (a seeded quick run repeats its digits on one machine)."""
 
 
 @pytest.fixture(scope="module")
@@ -33,13 +40,36 @@ def test_quick_run_writes_every_table_figure_and_the_report(first_run):
     assert (step["status"] == "ok").all()
     t1 = pd.read_csv(out / "table1.csv")
     assert ((t1["ours_nl"] >= t1["lower"] * (1 - 1e-12)) & (t1["ours_nl"] <= t1["upper"] * (1 + 1e-12))).all()
-    # The searches start from the initial set (TF) and from the TF result (nonlinear): never worse.
-    for search in summary["searches"]:
-        assert search["cost"] <= (3.0 if search["problem"].endswith("/tf") else 4.0) + 1e-9
     logs = list((out / "optimization_quick").glob("*.jsonl"))
     assert len(logs) == 5 * len(ACTUATORS), "tf, nonlinear and three Pareto-sweep searches per actuator"
     record = json.loads(logs[0].read_text().splitlines()[0])
     assert {"params", "terms", "metrics", "status", "wall_s"} <= set(record)
+
+
+def test_quick_optimization_holds_its_pins(first_run):
+    """Regression pins: every search's best cost and the step-energy ratios of Table 2."""
+    _, summary = first_run
+    pins = json.loads(OPTIMIZATION_PINS.read_text())
+    costs = {s["problem"]: s["cost"] for s in summary["searches"]}
+    assert costs == pytest.approx(pins["searches"], rel=PIN_TOLERANCE)
+    for row in summary["ratios"]:
+        expected = pins["ratios"][row["actuator"]]
+        assert {k: row[k] for k in expected} == pytest.approx(expected, rel=PIN_TOLERANCE), row["actuator"]
+
+
+def test_quick_searches_lower_the_cost_of_the_initial_set(first_run):
+    """The nonlinear search of every actuator ends below the initial set's Eq 26 cost (computed here,
+    not taken from the search), and its set uses less step energy than the initial set. The quick TF
+    search lowers Eq 24 for the EMB and EWB; for the EHB its 3 x 3 population finds nothing better than
+    the initial set (its cost, 3.0, is pinned with the others)."""
+    out, summary = first_run
+    costs = {s["problem"]: s["cost"] for s in summary["searches"]}
+    step = pd.read_csv(out / "table2.csv").set_index(["actuator", "parameter_set"])
+    for actuator in ACTUATORS:
+        initial = objective("nonlinear", actuator)(parameter_set(actuator, "initial"))["cost"]
+        assert costs[f"{actuator}/nonlinear"] < 0.75 * initial, actuator
+        assert step.loc[(actuator, "ours_nl"), "E_usage_J"] < 0.6 * step.loc[(actuator, "initial"), "E_usage_J"]
+    assert costs["EMB/tf"] < 0.75 * 3.0 and costs["EWB/tf"] < 0.75 * 3.0
 
 
 def test_same_seed_gives_identical_tables(first_run, tmp_path):
