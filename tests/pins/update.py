@@ -1,0 +1,57 @@
+"""Rewrite the regression pins of tests/test_pins.py from a fresh run (after `make fmus`):
+
+    .venv/bin/python tests/pins/update.py
+
+Regression pins are not truths: they hold today's numbers so that a change that moves them shows up
+in `make test`. Rewrite them only for a change meant to move them (say which in the commit), after
+checking the new numbers.
+- closed_loop.csv: the closed loops of Table 1's nine sets (3 actuators x 3 sets) on the step and the
+  ramp, on the default (fast) path: energy, peak power, settling time (the README's results table).
+- optimization_quick.json: `make optimize QUICK=1` for the three actuators: every search's best cost
+  and the step energy of each set over its actuator's initial set (the README's optimization claims).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).parent
+sys.path.insert(0, str(HERE.parent))
+
+CLOSED_LOOP_PINS = HERE / "closed_loop.csv"
+OPTIMIZATION_PINS = HERE / "optimization_quick.json"
+CLOSED_LOOP_COLUMNS = ["actuator", "parameter_set", "scenario", "E_usage_J", "max_power_W", "settling_time_s"]
+
+
+def closed_loop_table():
+    """The nine sets on both scenarios, through the same code as `make figures` (one process)."""
+    from orchestrator.results import metrics_table, run_cases, table1_cases
+
+    table = metrics_table(run_cases(table1_cases(), workers=1))
+    assert (table["status"] == "ok").all(), table
+    return table[CLOSED_LOOP_COLUMNS]
+
+
+def optimization_summary(out_dir: Path, workers: int = 2) -> dict:
+    """What the pins hold from a quick run: searches' costs, step-energy ratios, Table 2's rows."""
+    from orchestrator.optimize import run_optimizations
+
+    summary = run_optimizations(out_dir, quick=True, workers=workers, progress=False)
+    return {"searches": {s["problem"]: s["cost"] for s in summary["searches"]},
+            "ratios": {r["actuator"]: {k: v for k, v in r.items() if k != "actuator"} for r in summary["ratios"]},
+            "table2": [{k: r[k] for k in ("actuator", "parameter_set", "E_usage_J", "max_power_W",
+                                           "settling_time_s", "overshoot_pct")} for r in summary["table2"]]}
+
+
+def main() -> None:
+    closed_loop_table().to_csv(CLOSED_LOOP_PINS, index=False, float_format="%.9g")
+    with tempfile.TemporaryDirectory() as directory:
+        OPTIMIZATION_PINS.write_text(json.dumps(optimization_summary(Path(directory)), indent=1) + "\n")
+    print(f"wrote {CLOSED_LOOP_PINS} and {OPTIMIZATION_PINS}")
+
+
+if __name__ == "__main__":
+    main()
