@@ -25,13 +25,35 @@ from orchestrator.fastloop import build
 from orchestrator.fastloop import loop as fastloop_loop
 from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.metrics import metrics
-from orchestrator.parameters import parameter_set
+from orchestrator.optimization.parallel import worker_pool
+from orchestrator.optimize import search_space
+from orchestrator.parameters import PARAMETER_SETS, parameter_set
 from orchestrator.scenarios import SCENARIOS, Scenario
 
-CASES = [("EHB", "initial", "step"), ("EMB", "initial", "step"), ("EWB", "initial", "step"),
-         ("EWB", "paper_tf", "ramp")]
-"""The initial sets on the step, and the EWB's TF-based set (saturating its voltage) on the ramp."""
-TOLERANCE_OF_PEAK = 0.01
+PAPER_CASES = [(actuator, set_name, scenario_name) for actuator in ("EHB", "EMB", "EWB")
+               for set_name in PARAMETER_SETS for scenario_name in ("step", "ramp")]
+"""Table 1's three sets of every actuator on the step and the ramp."""
+RANDOM_POINTS = 20
+"""Random points of Table 1's space per actuator (seeded), each on the 2 s step: the EMB's largest
+clearances need up to 1.6 s to reach 1 kN, so a shorter run would not see their force build up."""
+RANDOM_SEED = 17
+
+TOLERANCE_OF_PEAK = {"F_cl": 1.2e-4, "E_usage": 3e-4, "P_usage": 1.5e-2, "P_cyl": 3e-4, "I_m": 4e-3,
+                     "omega_m": 4e-4, "V_in": 2e-2, "I_ref": 2e-2, "omega_ref": 7e-6, "u_ctrl": 5e-4,
+                     "u_b": 1.5e-6, "u_d": 1e-6}
+"""Largest deviation of the fast path from the reference loop per recorded signal, as a fraction of
+the reference's peak: about ten times the largest measured over the paper's 18 cases and the 60
+random points (``measured_deviations`` below). Measured: F_cl 1.2e-5 (EHB random point 4; 6.4e-6 on
+the paper's sets), E_usage 2.6e-5, P_usage 1.5e-3, V_in 2.1e-3, I_ref 1.8e-3 (EWB paper_tf, whose
+voltage saturates), P_cyl 3.1e-5, I_m 4.1e-4, omega_m 4.0e-5, omega_ref 6.9e-7, u_ctrl 5.1e-5,
+u_b 1.4e-7, u_d 9.5e-8. Both paths run the same controllers and the same SDIRK3 at the same step;
+what differs is the plant's equations (the FMU's compiled code against numpy), so the figures
+depend on the FMUs built, not on the machine."""
+METRIC_TOLERANCE = {"E_usage_J": 5e-6, "max_power_W": 8e-3, "overshoot_pct": 1.1e-4, "settling_time_s": 50.001e-6}
+"""Relative for E_usage and the peak power, percentage points for the overshoot, seconds for the
+settling time. Measured: 4.7e-7 (EMB random point 8), 8.0e-4 (EWB paper_tf step), 1.1e-5 points
+(EMB random point 4); the settling times were equal in all 76 cases that ran, and may differ by the
+one sample (50 us) where the force crosses the band's edge."""
 
 
 @pytest.fixture(scope="module")
@@ -39,27 +61,101 @@ def fmus(tmp_path_factory) -> dict[str, Path]:
     return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
 
 
-@functools.cache
-def reference_run(actuator: str, parameter_set_name: str, scenario_name: str):
-    return closed_loop.run(actuator, parameter_set(actuator, parameter_set_name), SCENARIOS[scenario_name])
+def reference_run(actuator: str, params, scenario: Scenario):
+    """closed_loop.run with the reference plant, or the text of its ClosedLoopFailure (run in a worker)."""
+    return _run_or_failure(lambda: closed_loop.run(actuator, params, scenario))
 
 
-@pytest.mark.parametrize("actuator, parameter_set_name, scenario_name", CASES)
-def test_fast_path_matches_the_reference_loop(fmus, actuator, parameter_set_name, scenario_name):
-    reference = reference_run(actuator, parameter_set_name, scenario_name)
-    fast = fastloop.run(actuator, parameter_set(actuator, parameter_set_name), SCENARIOS[scenario_name],
-                        fmu=fmus[actuator])
+@pytest.fixture(scope="module")
+def reference_runs() -> dict:
+    """The reference loop of every case below, computed once in two worker processes (the machine's two
+    cores: the reference loop is the slow part of this module). Keys: (actuator, set name or random
+    point index, scenario name)."""
+    cases = {(a, s, sc): (a, parameter_set(a, s), SCENARIOS[sc]) for a, s, sc in PAPER_CASES}
+    cases |= {(a, k, "step"): (a, p, SCENARIOS["step"]) for a in ("EHB", "EMB", "EWB")
+              for k, p in enumerate(random_points(a))}
+    with worker_pool(2) as pool:
+        futures = {key: pool.submit(reference_run, *case) for key, case in cases.items()}
+        return {key: future.result() for key, future in futures.items()}
+
+
+def random_points(actuator: str) -> list[dict[str, float]]:
+    """RANDOM_POINTS points of Table 1's space of ``actuator`` (uniform, log-scaled where the search is)."""
+    space = search_space(actuator)
+    rng = np.random.default_rng(RANDOM_SEED)
+    return [space.to_physical(rng.random(space.dimension)) for _ in range(RANDOM_POINTS)]
+
+
+def _run_or_failure(function):
+    """The run, or the text of its ClosedLoopFailure."""
+    try:
+        return function()
+    except ClosedLoopFailure as failure:
+        return str(failure)
+
+
+def _failure_kind(text) -> str | None:
+    """'<actuator> closed loop diverged at t = <t> s: <reason>' without the values after the reason
+    (the fast path and the reference differ in their last digits there); None for a run that did not fail."""
+    if not isinstance(text, str):
+        return None
+    match = re.match(r".*? at t = [\d.]+ s: [A-Za-z_ ]+", text)
+    return match.group(0) if match else text
+
+
+def compare(actuator: str, params, scenario: Scenario, fmu: Path, reference=None) -> dict[str, float] | tuple:
+    """The fast path against closed_loop.run with the reference plant: each recorded signal's largest
+    deviation as a fraction of the reference's peak, and the metrics' deviations (relative for
+    E_usage_J and max_power_W, points for overshoot_pct, seconds for settling_time_s); or, when
+    either fails, the two failure texts."""
+    reference = reference or reference_run(actuator, params, scenario)
+    fast = _run_or_failure(lambda: fastloop.run(actuator, params, scenario, fmu=fmu))
+    if isinstance(reference, str) or isinstance(fast, str):
+        return fast, reference
     assert list(fast.frame.columns) == list(reference.frame.columns)
     assert np.array_equal(fast.frame["time [s]"], reference.frame["time [s]"])
-    for name in ("F_cl [N]", "P_usage [W]", "E_usage [J]"):
-        f, r = fast.frame[name].to_numpy(), reference.frame[name].to_numpy()
-        assert np.max(np.abs(f - r)) <= TOLERANCE_OF_PEAK * np.max(np.abs(r)), name
+    assert np.array_equal(fast.frame["F_ref [N]"], reference.frame["F_ref [N]"])
+    out = {}
+    for column in list(reference.frame.columns)[2:]:
+        f, r = fast.frame[column].to_numpy(), reference.frame[column].to_numpy()
+        out[column.split(" [")[0]] = float(np.max(np.abs(f - r)) / np.max(np.abs(r))) if np.any(r) else \
+            float(np.max(np.abs(f)))
     m, mr = metrics(fast), metrics(reference)
-    assert m.E_usage_J == pytest.approx(mr.E_usage_J, rel=0.01)
-    assert m.max_power_W == pytest.approx(mr.max_power_W, rel=0.01)
-    assert abs(m.overshoot_pct - mr.overshoot_pct) <= 0.1        # percentage points
-    assert math.isfinite(mr.settling_time_s)
-    assert abs(m.settling_time_s - mr.settling_time_s) <= max(50e-6, 0.01 * mr.settling_time_s)
+    out["E_usage_J"] = abs(m.E_usage_J / mr.E_usage_J - 1)
+    out["max_power_W"] = abs(m.max_power_W / mr.max_power_W - 1)
+    out["overshoot_pct"] = abs(m.overshoot_pct - mr.overshoot_pct)
+    out["settling_time_s"] = (0.0 if m.settling_time_s == mr.settling_time_s else
+                              abs(m.settling_time_s - mr.settling_time_s))   # inf when only one settles
+    return out
+
+
+def assert_fast_path_matches(actuator: str, params, scenario: Scenario, fmu: Path, reference=None) -> None:
+    """``compare`` within the tolerances; a case the reference fails must fail the same way at the same sample."""
+    found = compare(actuator, params, scenario, fmu, reference)
+    if isinstance(found, tuple):
+        fast, reference_failure = (_failure_kind(text) for text in found)
+        assert fast == reference_failure, found
+        return
+    for name, value in found.items():
+        bound = TOLERANCE_OF_PEAK[name] if name in TOLERANCE_OF_PEAK else METRIC_TOLERANCE[name]
+        assert value <= bound, f"{name}: {value:.3g} (bound {bound:g})"
+
+
+@pytest.mark.parametrize("actuator, parameter_set_name, scenario_name", PAPER_CASES)
+def test_fast_path_matches_the_reference_loop_on_the_paper_sets(fmus, reference_runs, actuator, parameter_set_name,
+                                                                 scenario_name):
+    assert_fast_path_matches(actuator, parameter_set(actuator, parameter_set_name), SCENARIOS[scenario_name],
+                             fmus[actuator], reference_runs[actuator, parameter_set_name, scenario_name])
+
+
+@pytest.mark.parametrize("actuator", ["EHB", "EMB", "EWB"])
+def test_fast_path_matches_the_reference_loop_at_random_points(fmus, reference_runs, actuator):
+    for k, params in enumerate(random_points(actuator)):
+        try:
+            assert_fast_path_matches(actuator, params, SCENARIOS["step"], fmus[actuator],
+                                     reference_runs[actuator, k, "step"])
+        except AssertionError as err:
+            raise AssertionError(f"{actuator} random point {k} {params}: {err}") from None
 
 
 def _sign_flipped(design, loops):
@@ -136,3 +232,29 @@ def test_kernel_builds_warning_free(tmp_path):
     assert library.is_file() and library.parent == tmp_path
     assert build.kernel_library(tmp_path) == library          # built once per source version
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".part")]
+
+
+def measured_deviations() -> dict[str, tuple[float, str]]:
+    """The largest of each figure ``compare`` gives over every case of the tests above, and where:
+    the figures behind TOLERANCE_OF_PEAK and METRIC_TOLERANCE (`.venv/bin/python tests/test_fastloop.py`,
+    after `make fmus`; about five minutes)."""
+    fmu = {actuator: Path("fmus") / f"{actuator}.fmu" for actuator in ("EHB", "EMB", "EWB")}
+    cases = [(f"{a} {s} {sc}", a, parameter_set(a, s), SCENARIOS[sc]) for a, s, sc in PAPER_CASES]
+    cases += [(f"{a} random {k}", a, p, SCENARIOS["step"]) for a in ("EHB", "EMB", "EWB")
+              for k, p in enumerate(random_points(a))]
+    largest: dict[str, tuple[float, str]] = {}
+    for label, actuator, params, scenario in cases:
+        found = compare(actuator, params, scenario, fmu[actuator])
+        if isinstance(found, tuple):
+            same = _failure_kind(found[0]) == _failure_kind(found[1])
+            print(f"{label}: both fail: {found[1]}" if same else f"{label}: DIFFERENT FAILURES {found}")
+            continue
+        for name, value in found.items():
+            if value >= largest.get(name, (-1.0, ""))[0]:
+                largest[name] = (value, label)
+    return largest
+
+
+if __name__ == "__main__":
+    for name, (value, label) in measured_deviations().items():
+        print(f"{name:16s} {value:.2g}  ({label})")
