@@ -56,7 +56,22 @@ def _library() -> ctypes.CDLL:
     lib.bbw_run.argtypes = [c_void_p, POINTER(Problem), POINTER(c_double), c_int, POINTER(Outcome)]
     lib.bbw_close.restype = None
     lib.bbw_close.argtypes = [c_void_p]
+    lib.bbw_control_sequence.restype = c_int
+    lib.bbw_control_sequence.argtypes = [POINTER(Problem), POINTER(c_double), c_int, POINTER(c_double), POINTER(c_int)]
     return lib
+
+
+def control_sequence(problem: Problem, measured: np.ndarray, signals: np.ndarray) -> tuple[int, int]:
+    """bbw_control_sequence: the controllers over ``measured`` (C-contiguous float64, one row per
+    sample) into ``signals``; returns (status, failing sample or -1)."""
+    if not (measured.flags.c_contiguous and signals.flags.c_contiguous and measured.dtype == signals.dtype == np.float64
+            and measured.shape[0] == signals.shape[0]):
+        raise ValueError("measured and signals must be C-contiguous float64 arrays with one row per sample")
+    failing = c_int(-1)
+    status = _library().bbw_control_sequence(ctypes.byref(problem), measured.ctypes.data_as(POINTER(c_double)),
+                                             measured.shape[0], signals.ctypes.data_as(POINTER(c_double)),
+                                             ctypes.byref(failing))
+    return status, failing.value
 
 
 def uints(values) -> ctypes.Array:

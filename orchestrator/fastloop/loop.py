@@ -9,7 +9,6 @@ message). The controllers are designed and discretized in Python exactly as for
 from __future__ import annotations
 
 import atexit
-import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,8 +18,9 @@ import numpy as np
 import pandas as pd
 
 from .. import ACTUATORS
-from ..closed_loop import (FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, frame_columns, motor_aids,
-                           plant_units)
+from ..closed_loop import motor_aids
+from ..frame import (FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, control_failure, frame_columns,
+                     measurement_failure, plant_units)
 from ..control.cascade import CascadeDesign, design
 from ..control.discrete import (CONTACT_FORCE, CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController,
                                 sampled_controllers)
@@ -104,15 +104,16 @@ def close_plants() -> None:
 
 
 def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu) -> kernel.Problem:
-    """The kernel's description of the run (ctypes keeps the arrays it points to alive with it)."""
+    """The kernel's description of the run (ctypes keeps the arrays it points to alive with it);
+    ``fmu`` None: the controllers, reference and limits only (``control_sequence``)."""
     names = lambda which: [n for n, _ in plant_units(actuator, which)]  # noqa: E731
-    param_names = list(p)
+    param_names = list(p) if fmu else []
     arrays = {
-        "param_refs": kernel.uints(fmu.refs(param_names)),
+        "param_refs": kernel.uints(fmu.refs(param_names) if fmu else []),
         "param_values": kernel.doubles([p[n] for n in param_names]),
-        "input_refs": kernel.uints(fmu.refs(names("inputs"))),
-        "output_refs": kernel.uints(fmu.refs(names("outputs"))),
-        "state_scale": kernel.doubles(fmu.state_scales(p)),
+        "input_refs": kernel.uints(fmu.refs(names("inputs")) if fmu else [0] * len(names("inputs"))),
+        "output_refs": kernel.uints(fmu.refs(names("outputs")) if fmu else [0] * len(names("outputs"))),
+        "state_scale": kernel.doubles(fmu.state_scales(p) if fmu else []),
         "controllers": kernel.doubles(_pack(controllers)),
     }
     problem = kernel.Problem(
@@ -120,7 +121,7 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
         n_steps=int(round(scenario.duration * rate)), h=1.0 / rate, target=scenario.target,
         ramp_rate=scenario.rate,
         n_params=len(param_names), n_inputs=len(arrays["input_refs"]), n_outputs=len(arrays["output_refs"]),
-        n_states=len(fmu.states), n_controllers=len(controllers),
+        n_states=len(fmu.states) if fmu else 0, n_controllers=len(controllers),
         deadband=EHB_DEADBAND, force_limit=FORCE_LIMIT, friction_band=FRICTION_BAND,
         newton_tol=TOLERANCE, newton_max_iter=MAX_ITERATIONS, **arrays)
     if actuator != "EHB":
@@ -134,6 +135,27 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
     return problem
 
 
+def control_sequence(actuator: str, params: Mapping[str, float], scenario: Scenario, measured: np.ndarray, *,
+                     rate: float = CONTROL_RATE, controller_design: CascadeDesign | None = None,
+                     compensate_friction: bool = True) -> tuple[np.ndarray, int, int]:
+    """The kernel's controllers alone, without a plant, over ``measured`` (row k: the plant outputs
+    at t_k = k / rate, in the order of ``plant_units(actuator, 'outputs')``).
+
+    Returns (signals, status, failing sample): row k of signals is F_ref(t_k), the plant inputs (V_in;
+    or u_b, u_d) and the internal signals (omega_ref, I_ref; or u_ctrl); status is kernel.OK or the
+    failure of bbw_run's checks at ``failing sample`` (-1 when none failed; rows from there on are zero)."""
+    p = check_values(actuator, dict(params))
+    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
+    problem = _problem(actuator, p, scenario, rate, controllers, compensate_friction, None)
+    measured = np.ascontiguousarray(measured, dtype=float)
+    if measured.ndim != 2 or measured.shape[1] != problem.n_outputs:
+        raise ValueError(f"measured must have one column per plant output "
+                         f"({[n for n, _ in plant_units(actuator, 'outputs')]}), got shape {measured.shape}")
+    signals = np.zeros((measured.shape[0], 1 + problem.n_inputs + (1 if actuator == "EHB" else 2)))
+    status, failing = kernel.control_sequence(problem, measured, signals)
+    return signals, status, failing
+
+
 def _pack(controllers: list[SampledController]) -> list[float]:
     """Per controller: n, D, lower, upper, k_aw, A (row-major), B, C (kernel.h's layout)."""
     out: list[float] = []
@@ -144,21 +166,19 @@ def _pack(controllers: list[SampledController]) -> list[float]:
 
 
 def _failure(actuator: str, outcome: kernel.Outcome, h: float) -> Exception:
+    """The kernel's stop as the exception closed_loop.run raises at the same sample (the frame module's
+    checks, with the values the kernel reports)."""
     t = outcome.step * h
     values = list(outcome.values)
     message = outcome.message.decode(errors="replace")
-    if outcome.status == kernel.NONFINITE_MEASUREMENT:
-        bad = [n for (n, _), v in zip(plant_units(actuator, "outputs"), values) if not math.isfinite(v)]
-        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: non-finite signal(s) {bad}")
-    if outcome.status == kernel.FORCE_LIMIT:
-        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: F_cl = {values[0]:.4g} N "
-                                 f"beyond {FORCE_LIMIT:g} N")
+    if outcome.status in (kernel.NONFINITE_MEASUREMENT, kernel.FORCE_LIMIT):
+        outputs = [n for n, _ in plant_units(actuator, "outputs")]
+        return measurement_failure(actuator, t, dict(zip(outputs, values)))
     if outcome.status == kernel.NONFINITE_CONTROL:
         signal_names = [c.split(" [")[0] for c in frame_columns(actuator)[2:-len(plant_units(actuator, "outputs"))]]
         named = dict(zip(signal_names, values))     # the kernel's order: internal signals, then inputs
         named = {n: named[n] for n, _ in plant_units(actuator, "inputs")} | named   # closed_loop's order
-        return ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: controller signals "
-                                 f"not finite ({named})")
+        return control_failure(actuator, t, named)
     if outcome.status == kernel.INTEGRATION_FAILED:
         return ClosedLoopFailure(f"{actuator} plant integration failed at t = {t:.4f} s: {message}")
     if outcome.status == kernel.FMU_ERROR:

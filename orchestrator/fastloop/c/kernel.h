@@ -77,5 +77,12 @@ bbw_plant *bbw_open(const char *library, const char *guid, int n_states, int n_i
 /* Run the closed loop; rows is (n_steps + 1) x n_columns, row-major: t, F_ref, internal, inputs, outputs. */
 int bbw_run(bbw_plant *plant, const bbw_problem *problem, double *rows, int n_columns, bbw_outcome *outcome);
 void bbw_close(bbw_plant *plant);
+/* The controllers of bbw_run alone, without a plant, over n_samples given measurements (row k: the
+ * plant outputs at t_k = k h, in the order of output_refs; only the problem's controller, reference
+ * and limit fields are read). Row k of signals: F_ref(t_k), the inputs, the internal signals. Stops at
+ * the first sample whose measurements fail bbw_run's checks: returns that status and sets *failure
+ * to the sample (-1 when none fails). Lets a test hold the C controllers to the Python and Modelica ones. */
+int bbw_control_sequence(const bbw_problem *problem, const double *measured, int n_samples, double *signals,
+                         int *failure);
 
 #endif

@@ -136,6 +136,26 @@ static int all_finite(const double *v, int n)
     return 1;
 }
 
+/* Scenario.reference: min(rate t, target) for a ramp, the target for a step (infinite rate). */
+static double force_reference(const bbw_problem *p, double t)
+{
+    double ramp = p->ramp_rate * t;
+    return isinf(p->ramp_rate) || p->target < ramp ? p->target : ramp;
+}
+
+/* The checks of the measurements before the controllers run (the frame module's check_measurements):
+ * a non-finite output, or a clamp force beyond the force limit; 0 when none fails. */
+static int measurement_failure(const bbw_problem *p, const double *y)
+{
+    if (!all_finite(y, p->n_outputs)) {
+        return BBW_NONFINITE_MEASUREMENT;
+    }
+    if (fabs(y[F_CL]) > p->force_limit) {
+        return BBW_FORCE_LIMIT;
+    }
+    return 0;
+}
+
 static int stop(bbw_outcome *o, int status, int step, const double *values, int n)
 {
     o->status = status;
@@ -179,14 +199,10 @@ int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns,
         if ((r = fmu_outputs(plant, p, y))) {
             break;
         }
-        double ramp = p->ramp_rate * t;    /* Scenario.reference: min(rate t, target), or the step */
-        double F_ref = isinf(p->ramp_rate) || p->target < ramp ? p->target : ramp;
-        if (!all_finite(y, p->n_outputs)) {
-            r = stop(o, BBW_NONFINITE_MEASUREMENT, step, y, p->n_outputs);
-            break;
-        }
-        if (fabs(y[F_CL]) > p->force_limit) {
-            r = stop(o, BBW_FORCE_LIMIT, step, y, p->n_outputs);
+        double F_ref = force_reference(p, t);
+        int bad = measurement_failure(p, y);
+        if (bad) {
+            r = stop(o, bad, step, y, p->n_outputs);
             break;
         }
         control(p, &k, F_ref, y, u, w);
@@ -224,4 +240,37 @@ int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns,
         return r;
     }
     return fmu_failure(o, plant, r);
+}
+
+int bbw_control_sequence(const bbw_problem *p, const double *measured, int n_samples, double *signals,
+                         int *failure)
+{
+    int valves = p->kind == BBW_VALVES;
+    int n_internal = valves ? 1 : 2, n_signals = 1 + p->n_inputs + n_internal;
+    cascade k;
+    memset(&k, 0, sizeof k);
+    *failure = -1;
+    if (p->n_outputs < (valves ? F_CL + 1 : OMEGA_M + 1) || p->n_outputs > BBW_MAX_OUTPUTS ||
+        p->n_inputs != (valves ? 2 : 1) || p->n_controllers != (valves ? 1 : 3) || unpack(p, k.c)) {
+        return BBW_BAD_PROBLEM;
+    }
+    for (int step = 0; step < n_samples; step++) {
+        const double *y = measured + (size_t)step * (size_t)p->n_outputs;
+        double *row = signals + (size_t)step * (size_t)n_signals;
+        double F_ref = force_reference(p, step * p->h), u[2] = {0.0, 0.0}, w[2] = {0.0, 0.0};
+        int bad = measurement_failure(p, y);
+        if (bad) {
+            *failure = step;
+            return bad;
+        }
+        control(p, &k, F_ref, y, u, w);
+        row[0] = F_ref;
+        memcpy(row + 1, u, sizeof(double) * (size_t)p->n_inputs);
+        memcpy(row + 1 + p->n_inputs, w, sizeof(double) * (size_t)n_internal);
+        if (!all_finite(row + 1, n_signals - 1)) {
+            *failure = step;
+            return BBW_NONFINITE_CONTROL;
+        }
+    }
+    return BBW_OK;
 }
