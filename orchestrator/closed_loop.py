@@ -10,8 +10,6 @@ outside in and applies their outputs over [t_k, t_k+1).
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
 from typing import Mapping, Protocol
 
 import numpy as np
@@ -22,19 +20,15 @@ from .control.cascade import CascadeDesign, design
 from .control.discrete import (APPROACH_SPEED, CONTROL_RATE, EHB_DEADBAND, ClearanceApproach,
                                FrictionFeedforward, SampledController, sampled_controllers)
 from .control.plants import force_per_angle
+from .frame import (ClosedLoopFailure, ClosedLoopRun, control_failure, frame_columns,  # noqa: F401 - re-exported
+                    internal_units, measurement_failure, plant_units)
 from .parameters import check_values
 from .reference import equations
 from .scenarios import Scenario
 from .stiff import IntegrationError, Sdirk3
 
-FORCE_LIMIT = 50e3
-"""A clamp force beyond this [N] (five times the target) means the loop has diverged."""
 SUBSTEPS = 1
 """Integration steps of the reference plant per communication step (see tests/test_closed_loop_accuracy)."""
-
-
-class ClosedLoopFailure(RuntimeError):
-    """The closed loop diverged (NaN, or a force beyond FORCE_LIMIT); the message says when and why."""
 
 
 class Plant(Protocol):
@@ -89,15 +83,6 @@ class ReferencePlant:
         return self.equations.signals(self.x, self.inputs, self.params)
 
 
-@dataclass(frozen=True)
-class ClosedLoopRun:
-    """One closed-loop run: every sampled signal, with units in the column names."""
-
-    actuator: str
-    scenario: Scenario
-    frame: pd.DataFrame
-
-
 def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant: Plant | None = None,
         rate: float = CONTROL_RATE, controller_design: CascadeDesign | None = None,
         compensate_friction: bool = True) -> ClosedLoopRun:
@@ -120,7 +105,7 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
     else:
         friction, approach = motor_aids(actuator, p, compensate_friction)
         step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
-    internal_names = [name for name, _ in _internal_units(actuator)]
+    internal_names = [name for name, _ in internal_units(actuator)]
     input_names = [name for name, _ in plant_units(actuator, "inputs")]
     output_names = [name for name, _ in plant_units(actuator, "outputs")]
     rows = []
@@ -128,12 +113,14 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
         t = k * h
         y = plant.measurements()
         F_ref = scenario.reference(t)
-        _check(actuator, t, y)
+        failure = measurement_failure(actuator, t, y)
+        if failure:
+            raise failure
         with np.errstate(over="ignore", invalid="ignore"):
             inputs, internal = step(controllers, F_ref, y)
-        if not all(math.isfinite(v) for v in (*inputs.values(), *internal.values())):
-            raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: controller signals "
-                                    f"not finite ({ {name: float(v) for name, v in (inputs | internal).items()} })")
+        failure = control_failure(actuator, t, inputs | internal)
+        if failure:
+            raise failure
         plant.set_inputs(inputs)
         y = plant.measurements()        # power with the inputs now applied
         rows.append((t, F_ref, *(internal[c] for c in internal_names), *(inputs[c] for c in input_names),
@@ -146,13 +133,6 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
     return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=frame_columns(actuator)))
 
 
-def frame_columns(actuator: str) -> list[str]:
-    """Columns of a run's frame: time, F_ref, the internal signals, the plant inputs and outputs."""
-    return (["time [s]", "F_ref [N]"] + [f"{name} [{unit}]" for name, unit in _internal_units(actuator)]
-            + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "inputs")]
-            + [f"{name} [{unit}]" for name, unit in plant_units(actuator, "outputs")])
-
-
 def motor_aids(actuator: str, p: Mapping[str, float],
                compensate_friction: bool = True) -> tuple[FrictionFeedforward | None, ClearanceApproach]:
     """The friction feed-forward (None when not compensated) and clearance approach of a motor actuator."""
@@ -160,17 +140,6 @@ def motor_aids(actuator: str, p: Mapping[str, float],
                 if compensate_friction else None)
     return friction, ClearanceApproach(APPROACH_SPEED * p["K_cal"] / force_per_angle(actuator, p),
                                        enabled=p["x_0"] > 0)
-
-
-def plant_units(actuator: str, which: str) -> tuple[tuple[str, str], ...]:
-    """(name, unit) of the plant's 'inputs' or 'outputs' (the reference model's names)."""
-    return getattr(equations(actuator), which)
-
-
-def _internal_units(actuator: str) -> tuple[tuple[str, str], ...]:
-    if actuator == "EHB":
-        return (("u_ctrl", "1"),)
-    return (("omega_ref", "rad/s"), ("I_ref", "A"))
 
 
 def _motor_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float],
@@ -195,13 +164,3 @@ def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str
     if abs(error) < EHB_DEADBAND:       # Fig. 5: hold the pressure with both valves closed
         return {"u_b": 0.0, "u_d": 0.0}, {"u_ctrl": u}
     return {"u_b": u_b, "u_d": 1.0 - u_b}, {"u_ctrl": u}
-
-
-def _check(actuator: str, t: float, y: Mapping[str, float]) -> None:
-    values = np.array(list(y.values()), dtype=float)
-    if not np.all(np.isfinite(values)):
-        raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: non-finite signal(s) "
-                                f"{[k for k, v in y.items() if not math.isfinite(v)]}")
-    if abs(y["F_cl"]) > FORCE_LIMIT:
-        raise ClosedLoopFailure(f"{actuator} closed loop diverged at t = {t:.4f} s: F_cl = {y['F_cl']:.4g} N "
-                                f"beyond {FORCE_LIMIT:g} N")

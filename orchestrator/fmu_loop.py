@@ -10,23 +10,21 @@ both FMUs by h. The controller FMU (``fmus/MotorController.fmu`` or ``fmus/EHBCo
 limits are the parameters ``controller_parameters`` gives for the physical parameter set.
 
 ``FMUClosedLoop`` instantiates both FMUs once and reuses them through fmi2Reset; ``run`` is one run.
-Both return a ``closed_loop.ClosedLoopRun`` with the columns of ``closed_loop.frame_columns``.
+Both return a ``frame.ClosedLoopRun`` with the columns of ``frame.frame_columns``.
 """
 
 from __future__ import annotations
 
 import ctypes
-import math
 from pathlib import Path
 from typing import Mapping
 
-import numpy as np
 import pandas as pd
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Boolean, fmi2ValueReference
 
 from . import ACTUATORS
-from .closed_loop import FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, frame_columns, plant_units
+from .frame import ClosedLoopFailure, control_failure, ClosedLoopRun, frame_columns, measurement_failure, plant_units
 from .control.discrete import CONTROL_RATE
 from .controller_parameters import controller_parameters
 from .fmu_plant import FMU_DIRECTORY, FMUPlant, FMUSlave, fmu_path
@@ -137,12 +135,14 @@ class FMUClosedLoop:
         for k in range(n + 1):
             t = k * h
             y = plant.measurements()
-            _check(actuator, t, y)
+            failure = measurement_failure(actuator, t, y)
+            if failure:
+                raise failure
             F_ref = scenario.reference(t)
             u = list(controller.outputs([F_ref, *(y[name] for name in measured)]))
-            if not all(math.isfinite(v) for v in u):
-                raise ClosedLoopFailure(f"{actuator} all-FMU loop diverged at t = {t:.4f} s: controller outputs "
-                                        f"{dict(zip(controller.output_names, u))}")
+            failure = control_failure(actuator, t, dict(zip(controller.output_names, u)))
+            if failure:
+                raise failure
             plant.set_inputs(dict(zip(plant.input_names, u[:n_commands])))
             y = plant.measurements()        # power with the inputs now applied
             rows.append((t, F_ref, *u[n_commands:], *u[:n_commands], *(y[name] for name in output_names)))
@@ -167,10 +167,3 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate:
         return loop.run(params, scenario, rate=rate, compensate_friction=compensate_friction)
     finally:
         loop.close()
-
-
-def _check(actuator: str, t: float, y: Mapping[str, float]) -> None:
-    values = np.array(list(y.values()), dtype=float)
-    if not np.all(np.isfinite(values)) or abs(y["F_cl"]) > FORCE_LIMIT:
-        raise ClosedLoopFailure(f"{actuator} all-FMU loop diverged at t = {t:.4f} s: measurements {y} "
-                                f"(|F_cl| limit {FORCE_LIMIT:g} N)")

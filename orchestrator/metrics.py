@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .closed_loop import ClosedLoopRun
+from .frame import ClosedLoopRun
 
 SETTLING_BAND = 0.02
 """Settling band: +/-2 % of the final reference."""

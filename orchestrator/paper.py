@@ -2,7 +2,6 @@
 
 Tables 2 and 3 of Arasteh and Assadian (2022): energy [J] used over 2 s by each actuator and
 parameter set, for the 10 kN step (Table 2) and the 10 kN/s ramp saturating at 10 kN (Table 3).
-Settling times are read from the text of Section 3 (approximate, "about").
 """
 
 from __future__ import annotations
@@ -20,14 +19,6 @@ PAPER_ENERGY_J = {
     },
 }
 """Table 2 (step) and Table 3 (ramp) [J]."""
-
-PAPER_SETTLING_TIME_S = {
-    "EMB": {"initial": 0.2},
-    "EWB": {"initial": 0.5},
-    "EHB": {"initial": 0.5, "paper_tf": 0.3, "paper_nl": 0.2},
-}
-"""Step settling times the text of Section 3 gives ("around") [s]."""
-
 
 def paper_energy(scenario: str, actuator: str, parameter_set: str) -> float | None:
     """The paper's energy [J] for one cell of Tables 2-3, or None where it gives none."""

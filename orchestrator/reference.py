@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
+from .frame import PLANT_SIGNALS
 from .parameters import check_values
 
 InputFunction = Callable[[float], Mapping[str, float]]
@@ -81,8 +82,7 @@ def _motor_signals(force, energy_index: int):
     return signals
 
 
-_MOTOR_INPUTS = (("V_in", "V"),)
-_MOTOR_OUTPUTS = (("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("I_m", "A"), ("omega_m", "rad/s"))
+_MOTOR_INPUTS, _MOTOR_OUTPUTS = PLANT_SIGNALS["EMB"]["inputs"], PLANT_SIGNALS["EMB"]["outputs"]
 
 
 EMB = ActuatorEquations(
@@ -173,8 +173,8 @@ def _ehb_signals(x, u, p):
 EHB = ActuatorEquations(
     name="EHB",
     states=(("q_cyl", "m3"), ("p_p", "kg.m/s"), ("x_cal", "m"), ("E_usage", "J")),
-    inputs=(("u_b", "1"), ("u_d", "1")),
-    outputs=(("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("P_cyl", "Pa")),
+    inputs=PLANT_SIGNALS["EHB"]["inputs"],
+    outputs=PLANT_SIGNALS["EHB"]["outputs"],
     derivatives=_ehb_derivatives,
     signals=_ehb_signals,
     state_scale=(1e-7, 1e-2, 1e-3, 100.0),

@@ -12,8 +12,6 @@ from .pareto import pareto_figure, pareto_front
 from .parameters import PARAMETER_SETS, parameter_set, parameters
 from .results import Case, metrics_table, run_cases
 
-OUR_SETS = ("ours_tf", "ours_nl")
-
 
 def table1(optima) -> pd.DataFrame:
     """Per actuator and Table 1 parameter: unit, bounds, initial, the paper's two optima and ours."""

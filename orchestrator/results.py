@@ -18,7 +18,7 @@ import pandas as pd
 
 from . import ACTUATORS
 from . import fastloop
-from .closed_loop import ClosedLoopFailure, ClosedLoopRun
+from .frame import ClosedLoopFailure, ClosedLoopRun
 from .metrics import metrics
 from .optimization.parallel import worker_pool
 from .paper import paper_energy

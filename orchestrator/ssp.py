@@ -29,7 +29,7 @@ from typing import Mapping
 import pandas as pd
 from fmpy import read_model_description
 
-from .closed_loop import plant_units
+from .frame import plant_units
 from .control.discrete import CONTROL_RATE
 from .controller_parameters import controller_parameters
 from .fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS

@@ -1,7 +1,8 @@
 """Consecutive nonlinear evaluations in one process hold their memory level (the short form of
 `make soak`, which runs 10,000): no growth of live Python objects or of the malloc heap once warm,
 at most one FMU instance opened (none if this process already holds the EHB's), no temporary
-directories left."""
+directory or file left (the soak counts everything the process puts in its temporary directory, not
+only the fast path's copies of the FMU binaries)."""
 
 from __future__ import annotations
 
@@ -20,6 +21,6 @@ def test_evaluations_in_one_process_do_not_grow_memory_or_leak_instances():
     assert result["second_half_python_object_growth"] <= LARGEST_OBJECT_GROWTH, result["samples"]
     assert result["second_half_heap_growth_B"] <= LARGEST_HEAP_GROWTH_B, result["samples"]
     assert result["fmu_instances_opened"] <= 1
-    assert result["leftover_temporary_dirs"] == 0
+    assert result["leftover_temporary_dirs"] == 0 and result["leftover_temporary_files"] == 0
     assert result["failed"] < EVALUATIONS / 2, "most random points of the search space must evaluate"
     assert f"{EVALUATIONS} evaluations of EHB" in soak_table(result)

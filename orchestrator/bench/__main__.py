@@ -1,0 +1,5 @@
+"""`python -m orchestrator.bench`: see :func:`orchestrator.bench.main`."""
+
+from . import main
+
+main()
