@@ -73,7 +73,7 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
             if k % every == 0 or k == evaluations:
                 table[taken] = astuple(sample(k))
                 taken += 1
-        left = list(temporary.iterdir())
+        left = [entry.is_dir() for entry in temporary.iterdir()]      # counted before the directory goes
     samples = [MemorySample(*(int(v) for v in row)) for row in table[:taken]]
     half = [s for s in samples if s.after >= evaluations / 2]
     first, last = half[0], half[-1]
@@ -87,8 +87,8 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
             "second_half_heap_growth_B_per_eval": (last.heap_in_use_B - first.heap_in_use_B) / max(done, 1),
             "fmu_instances": len(fastloop_loop._PLANTS),
             "fmu_instances_opened": len(fastloop_loop._PLANTS) - instances_before,
-            "leftover_temporary_dirs": sum(p.is_dir() for p in left),
-            "leftover_temporary_files": sum(not p.is_dir() for p in left),
+            "leftover_temporary_dirs": sum(left),
+            "leftover_temporary_files": len(left) - sum(left),
             "wall_s": time.perf_counter() - start}
 
 
