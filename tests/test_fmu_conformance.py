@@ -69,6 +69,26 @@ def fmus(tmp_path_factory) -> dict[str, Path]:
     return build_fmus(targets, LIBRARY, tmp_path_factory.mktemp("conformance"))
 
 
+_KEPT_CALLBACKS = []
+
+
+def _restore_fmpy_logger() -> None:
+    """FMPy's native logger proxy (fmpy.logging) has one global target: a logger passed to
+    simulate_fmu replaces it, and its ctypes thunk is freed when the call returns, so the next message
+    any FMU logs through FMPy's default callbacks calls freed memory (it crashed test_fmu_plant's
+    fmi2DoStep error test in the full suite). Point the proxy back at FMPy's printLogMessage, through
+    callbacks kept alive for the rest of the session."""
+    from ctypes import byref
+
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    addLoggerProxy(byref(callbacks))
+    _KEPT_CALLBACKS.append(callbacks)
+
+
 def _simulate(fmu: Path, fmi_type: str, **options) -> np.ndarray:
     return simulate_fmu(str(fmu), fmi_type=fmi_type, output_interval=0.01, **options)
 
@@ -131,6 +151,9 @@ def test_a_failed_assert_stops_the_simulation_with_its_message(fmus, fmi_type):
         messages.append(message.decode())
 
     # x = exp(-t) passes the limit 0.5 at t = ln 2 = 0.69 s, inside the 1 s run
-    with pytest.raises(Exception):
-        _simulate(fmus["Asserted"], fmi_type, stop_time=1.0, logger=logger)
+    try:
+        with pytest.raises(Exception):
+            _simulate(fmus["Asserted"], fmi_type, stop_time=1.0, logger=logger)
+    finally:
+        _restore_fmpy_logger()
     assert any("assertion failed: x fell below the limit" in m and "Asserted.mo:7" in m for m in messages), messages
