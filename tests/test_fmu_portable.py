@@ -170,12 +170,17 @@ def _runner_inputs(fmu: Path, plant: str) -> list[str]:
 
 
 def _wine() -> tuple[list[str], dict[str, str]]:
-    """The wine64 command and its environment (a prefix of its own under build/, no dialogs, no debug)."""
+    """The wine64 command and its environment (a prefix of its own in the user's cache, no dialogs, no debug).
+
+    The prefix lives outside the repository: its dosdevices/z: links to /, and setuptools' package
+    discovery follows links, so a prefix under build/ made the next `pip install -e .` walk the whole
+    file system.
+    """
     executable = shutil.which("wine64") or shutil.which("wine") or \
         ("/usr/lib/wine/wine64" if os.access("/usr/lib/wine/wine64", os.X_OK) else None)
     if executable is None:
         pytest.skip("wine is not installed (Debian's wine64; `make test` installs it when run as root)")
-    prefix = REPOSITORY / "build" / "wine"
+    prefix = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "brakebywire" / "wine"
     prefix.mkdir(parents=True, exist_ok=True)
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     env.update(WINEPREFIX=str(prefix), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
