@@ -26,8 +26,8 @@ ScaleRule = Callable[[Mapping[str, float], Mapping[str, float]], float]
 
 STATE_SCALES: dict[str, dict[str, ScaleRule]] = {
     # The FMU's bond-graph states are the reference model's states or their momenta; a momentum
-    # scales with its flow times the inertance. The FMU's own nominals are all 1, far off for
-    # states of 1e-7 m3 or 1e-4 rad, which is why the scales are set here.
+    # scales with its flow times the inertance. The FMU's nominals (modelica/BrakeByWire) are
+    # fixed magnitudes; these scales follow the parameters of each evaluation.
     "EHB": {
         "E_usage": lambda s, p: s["E_usage"],
         "fluid.q": lambda s, p: s["q_cyl"],

@@ -22,7 +22,7 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Valve losses, Eqs 25a + 25b"
     annotation (Placement(transformation(extent={{100,20},{120,40}})));
-  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true) "Energy used, the integral of P_usage"
+  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Energy used, the integral of P_usage"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput P_cyl(unit="Pa") "Cylinder pressure (measured), Eq 4"
     annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
@@ -35,7 +35,7 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={-51,40})));
   BrakeByWire.BondGraph.Junctions.J0 cylinder(n=5) "Cylinder chamber: common pressure P_cyl"
     annotation (Placement(transformation(extent={{-35,-10},{-15,10}})));
-  BrakeByWire.BondGraph.Elements.C fluid(c=V_cyl/beta_hf) "Fluid compliance V_cyl/beta_hf"
+  BrakeByWire.BondGraph.Elements.C fluid(c=V_cyl/beta_hf, q(nominal=1e-7)) "Fluid compliance V_cyl/beta_hf"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={-25,40})));
   BrakeByWire.BondGraph.Nonlinear.TurbulentOrifice dumpValve(C_d=C_d, S=S_d, rho=rho, dp_smooth=dp_smooth) "Dump valve to the tank (0 Pa gauge)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-25,-40})));
@@ -45,11 +45,11 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
     annotation (Placement(transformation(extent={{10,-10},{30,10}})));
   BrakeByWire.BondGraph.Junctions.J1 pad(nIn=1, nOut=3) "Pad: common speed"
     annotation (Placement(transformation(extent={{35,-10},{55,10}})));
-  BrakeByWire.BondGraph.Elements.I padMass(i=m_p) "Piston and pad mass m_p"
+  BrakeByWire.BondGraph.Elements.I padMass(i=m_p, p(nominal=1e-2)) "Piston and pad mass m_p"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={49,40})));
   BrakeByWire.BondGraph.Elements.R padDamping(r=b_p) "Pad damping b_p"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={49,-40})));
-  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper stiffness K_cal with clearance x_0"
+  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0, x(nominal=5e-4)) "Caliper stiffness K_cal with clearance x_0"
     annotation (Placement(transformation(extent={{65,-10},{85,10}})));
 
   BrakeByWire.Units.Power P_source = supply.power "Power delivered by the supply";

@@ -24,7 +24,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
     annotation (Placement(transformation(extent={{100,20},{120,40}})));
-  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true) "Electrical energy drawn, the integral of P_usage"
+  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Electrical energy drawn, the integral of P_usage"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
     annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
@@ -35,7 +35,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
     sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2, omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s)
     "Motor, drive train and screw"
     annotation (Placement(transformation(extent={{-60,-20},{-20,20}})));
-  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper contact stiffness K_cal with clearance x_0"
+  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0, x(nominal=5e-4)) "Caliper contact stiffness K_cal with clearance x_0"
     annotation (Placement(transformation(extent={{0,-10},{20,10}})));
 
   BrakeByWire.Units.Power P_source = drive.supply.power "Power delivered by all sources";

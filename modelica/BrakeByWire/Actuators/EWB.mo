@@ -29,7 +29,7 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
     annotation (Placement(transformation(extent={{100,20},{120,40}})));
-  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true) "Electrical energy drawn, the integral of P_usage"
+  BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Electrical energy drawn, the integral of P_usage"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
     annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
@@ -44,7 +44,7 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
     annotation (Placement(transformation(extent={{-45,-10},{-25,10}})));
   BrakeByWire.BondGraph.Junctions.J1 shaftCompliance(nIn=1, nOut=2) "Axial deflection rate of the shaft, dq_ax/dt (Eq 9b)"
     annotation (Placement(transformation(extent={{-45,-45},{-25,-25}})));
-  BrakeByWire.BondGraph.Elements.C shaftStiffness(c=1/K_ax) "Axial shaft stiffness K_ax"
+  BrakeByWire.BondGraph.Elements.C shaftStiffness(c=1/K_ax, q(nominal=2e-6)) "Axial shaft stiffness K_ax"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-31,-70})));
   BrakeByWire.BondGraph.Elements.R shaftDamping(r=D_ax) "Axial shaft damping D_ax"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-10,-70})));
@@ -52,11 +52,11 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
     annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
   BrakeByWire.BondGraph.Junctions.J1 wedgeTravel(nIn=1, nOut=2) "Wedge travel: common speed V_w"
     annotation (Placement(transformation(extent={{10,-10},{30,10}})));
-  BrakeByWire.BondGraph.Elements.I wedgeMass(i=m_w*(1 + tan(alpha)^2)) "Wedge inertia on its travel and normal motion, m_w (1 + tan^2 alpha)"
+  BrakeByWire.BondGraph.Elements.I wedgeMass(i=m_w*(1 + tan(alpha)^2), p(nominal=5e-4)) "Wedge inertia on its travel and normal motion, m_w (1 + tan^2 alpha)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={24,40})));
   BrakeByWire.BondGraph.Nonlinear.Wedge wedge(alpha=alpha, mu_cal=mu_cal) "Self-reinforcing wedge"
     annotation (Placement(transformation(extent={{35,-10},{55,10}})));
-  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0) "Caliper and pad stiffness K_cal (normal direction)"
+  BrakeByWire.BondGraph.Nonlinear.ContactStiffness caliper(k=K_cal, x_0=x_0, x(nominal=3e-4)) "Caliper and pad stiffness K_cal (normal direction)"
     annotation (Placement(transformation(extent={{65,-10},{85,10}})));
 
   BrakeByWire.Units.Length X_w = caliper.x/tan(alpha) "Wedge travel";

@@ -28,13 +28,13 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
     annotation (Placement(transformation(extent={{-65,-10},{-45,10}})));
   BrakeByWire.BondGraph.Elements.R winding(r=R_m) "Winding resistance R_m"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={-51,-40})));
-  BrakeByWire.BondGraph.Elements.I inductance(i=L_m) "Winding inductance L_m"
+  BrakeByWire.BondGraph.Elements.I inductance(i=L_m, p(nominal=1e-3)) "Winding inductance L_m"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={-51,40})));
   BrakeByWire.BondGraph.Elements.GY motor(r=K_t) "Electromechanical conversion K_t"
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   BrakeByWire.BondGraph.Junctions.J1 shaft(nIn=1, nOut=5) "Motor shaft: common speed omega_m"
     annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-  BrakeByWire.BondGraph.Elements.I inertia(i=J_m) "Rotor, gear and screw inertia J_m"
+  BrakeByWire.BondGraph.Elements.I inertia(i=J_m, p(nominal=5e-3)) "Rotor, gear and screw inertia J_m"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={14,40})));
   BrakeByWire.BondGraph.Elements.R viscous(r=D_m) "Viscous friction D_m"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={14,-40})));

@@ -15,7 +15,7 @@ model LuGreFriction "LuGre friction (Eq 10) on a rotational 1-junction, with loa
   BrakeByWire.Units.Torque tau_f "Friction torque (the port effort)";
   BrakeByWire.Units.Torque tau_c "Coulomb level";
   BrakeByWire.Units.Torque g "Stribeck curve g(omega)";
-  BrakeByWire.Units.Angle z(start=0, fixed=true) "Bristle deflection";
+  BrakeByWire.Units.Angle z(start=0, fixed=true, nominal=1e-4) "Bristle deflection";
   BrakeByWire.Units.AngularVelocity dz "Bristle deflection rate";
   BrakeByWire.Units.Energy energy "Elastic energy stored in the bristles";
   BrakeByWire.Units.Power lossPower "Dissipated power: friction power less the rate of bristle energy";
