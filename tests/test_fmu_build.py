@@ -34,8 +34,8 @@ def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.Compl
                                            "package.mo:7: y + z = u", "package.mo:8: 2*y + 2*z = 2*u"]),
     ("bad_structural/BadStructural", ["BadStructural.Broken", "structurally singular", "unknowns b",
                                       "package.mo:8: 2*a = 2*u"]),
-    ("bad_initial/BadInitial", ["BadInitial.Broken", "initial equation", "package.mo:6: der(x) = 0",
-                                "is not of the form state = f(parameters)"]),
+    ("bad_initial/BadInitial", ["BadInitial.Broken", "over-determined initialization", "package.mo:6: der(x) = 0",
+                                "x is fixed=true"]),
     ("bad_function/BadFunction", ["BadFunction.Broken", "package.mo:11: der(x) = -twice(x)",
                                   "user-defined Modelica functions are not supported"]),
 ])

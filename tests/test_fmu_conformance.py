@@ -40,32 +40,46 @@ SUPPORTED: dict[str, tuple[Callable[[np.ndarray], dict[str, np.ndarray]], float]
     "FinalParameter": (_decay(3.0, 1.0), 8e-7),
     # measured: ME 5.8e-8, CS 2.1e-8
     "Asserted": (_decay(1.0, 1.0), 6e-7),
+    # initialization systems. measured: ME 1.2e-7, CS 4.3e-8
+    "AlgebraicFixedStart": (lambda t: {"x": np.exp(-t), "y": 2 * np.exp(-t)}, 1.2e-6),
+    # measured: ME 1.2e-7, CS 4.3e-8
+    "PreferredAlgebraicFixedStart": (lambda t: {"x": np.exp(-t), "y": 2 * np.exp(-t)}, 1.2e-6),
+    # measured: ME 5.8e-8, CS 1.2e-7 (p exact)
+    "FreeParameter": (lambda t: {"x": np.exp(-2 * t), "p": np.full_like(t, 2.0)}, 1.2e-6),
+    # measured: ME 0, CS 0 (the steady state holds exactly)
+    "SteadyState": (lambda t: {"x": np.full_like(t, 1.5)}, 1e-12),
+    # measured: ME 2.1e-7, CS 4.3e-8
+    "ImplicitInitial": (_decay(1.0, 2.0), 2e-6),
+    # measured: ME 0, CS 0
+    "MixedInitial": (lambda t: {"x": np.ones_like(t), "p": np.full_like(t, 2.0)}, 1e-12),
 }
 
 # model -> texts the refusal must contain (class, file:line of the construct, what is wrong, remedy)
 REFUSED: dict[str, list[str]] = {
-    "AlgebraicFixedStart": ["Conformance.AlgebraicFixedStart", "Conformance/AlgebraicFixedStart.mo:4:",
-                            "'y' has fixed=true but is not a state", "put the start value with fixed=true on the state"],
-    "PreferredAlgebraicFixedStart": ["Conformance/PreferredAlgebraicFixedStart.mo:4:",
-                                     "'y' has fixed=true but is not a state"],
-    "FreeParameter": ["Conformance/FreeParameter.mo:3:", "parameter 'p' has fixed=false",
-                      "bind 'p' to an expression of other parameters"],
     "NeverState": ["Conformance/NeverState.mo:3:", "stateSelect=StateSelect.never but is differentiated",
                    "remove stateSelect=StateSelect.never"],
     "AlwaysState": ["Conformance/AlwaysState.mo:4:", "stateSelect=StateSelect.always but is not differentiated",
                     "write the model with der(y)"],
     "OverdeterminedStart": ["over-determined initialization", "Conformance/OverdeterminedStart.mo:5: x = 2",
-                            "Conformance/OverdeterminedStart.mo:3:", "remove fixed=true from 'x'"],
+                            "x is fixed=true: conformance/Conformance/OverdeterminedStart.mo:3:",
+                            "remove the initial equation or the fixed=true"],
+    "UnderdeterminedInitial": ["under-determined initialization: nothing determines p",
+                               "add an initial equation that determines p"],
     "ParameterNominal": ["Conformance/ParameterNominal.mo:4:", "nominal value of 'x' is not a literal number"],
     "PartialDecay": ["Conformance/PartialDecay.mo:2:", "the class is partial"],
-    "SteadyState": ["Conformance/SteadyState.mo:7: der(x) = 0", "is not of the form state = f(parameters)"],
     "BouncingBall": ["Conformance/BouncingBall.mo:11:", "when-conditions other than sample(start, interval)"],
+}
+
+# model -> texts of the error that fmi2ExitInitializationMode logs (built, but fails to initialize)
+FAILS_TO_INITIALIZE = {
+    "UnsolvableInitial": ["initialization: the algebraic loop in x did not converge",
+                          "Conformance/UnsolvableInitial.mo:5: x^2 + 1 = 0"],
 }
 
 
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory) -> dict[str, Path]:
-    targets = [Target(name, f"Conformance.{name}") for name in SUPPORTED]
+    targets = [Target(name, f"Conformance.{name}") for name in [*SUPPORTED, *FAILS_TO_INITIALIZE]]
     return build_fmus(targets, LIBRARY, tmp_path_factory.mktemp("conformance"))
 
 
@@ -95,7 +109,7 @@ def _simulate(fmu: Path, fmi_type: str, **options) -> np.ndarray:
 
 def test_every_model_of_the_package_is_in_the_suite():
     names = (LIBRARY / "package.order").read_text().split()
-    assert sorted(names) == sorted([*SUPPORTED, *REFUSED])
+    assert sorted(names) == sorted([*SUPPORTED, *REFUSED, *FAILS_TO_INITIALIZE])
 
 
 @pytest.mark.parametrize("name", SUPPORTED)
@@ -107,7 +121,7 @@ def test_supported_model_validates(fmus, name):
 @pytest.mark.parametrize("name", SUPPORTED)
 def test_supported_model_matches_its_analytic_solution(fmus, name, fmi_type):
     solution, tolerance = SUPPORTED[name]
-    result = _simulate(fmus[name], fmi_type)
+    result = _simulate(fmus[name], fmi_type, output=list(solution(np.zeros(1))))
     expected = solution(result["time"])
     for variable, values in expected.items():
         error = np.max(np.abs(result[variable] - values))
@@ -138,6 +152,14 @@ def test_a_final_parameter_is_not_tunable(fmus):
         _simulate(fmus["FinalParameter"], "ModelExchange", start_values={"k": 1.0})
 
 
+def test_parameters_read_only_by_initial_equations_or_asserts_stay_tunable(fmus):
+    assert _model_variable(fmus["Asserted"], "limit").get("causality") == "parameter"
+    assert _model_variable(fmus["MixedInitial"], "k").get("causality") == "parameter"
+    run = _simulate(fmus["MixedInitial"], "CoSimulation", start_values={"k": 0.5}, output=["x", "p"])
+    # der(x) = 0 and x + p = 3 with p = k*x: x = 3/(1 + k) = 2, p = 1
+    np.testing.assert_allclose([run["x"][0], run["p"][0]], [2.0, 1.0], rtol=1e-12)
+
+
 def test_a_literal_nominal_reaches_the_model_description(fmus):
     assert _model_variable(fmus["Decay"], "x").find("Real").get("nominal") == "0.001"
 
@@ -157,3 +179,17 @@ def test_a_failed_assert_stops_the_simulation_with_its_message(fmus, fmi_type):
     finally:
         _restore_fmpy_logger()
     assert any("assertion failed: x fell below the limit" in m and "Asserted.mo:7" in m for m in messages), messages
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+@pytest.mark.parametrize("name", FAILS_TO_INITIALIZE)
+def test_a_failed_initialization_names_its_equations(fmus, name, fmi_type):
+    messages = []
+
+    def logger(environment, instance, status, category, message):
+        messages.append(message.decode())
+
+    with pytest.raises(Exception, match="fmi2ExitInitializationMode"):
+        _simulate(fmus[name], fmi_type, logger=logger)
+    for text in FAILS_TO_INITIALIZE[name]:
+        assert any(text in m for m in messages), (text, messages)

@@ -2,13 +2,14 @@
 
 What the embedded back end does with each attribute (orchestrator/fmubuild/README.md lists it):
 
-* ``start`` and ``fixed`` of a state: its initial value (``fixed=false`` without an initial equation
-  for it leaves the start value as the initial value, as Modelica tools do for an under-determined
-  initialization); a state with ``fixed=true`` that an initial equation also sets is refused
-  (over-determined).
-* ``start`` and ``fixed=true`` of a variable that is not a state: that is an initial equation
-  (``variable = start``), and the embedded back end solves no initialization system: refused.
-* ``parameter ... (fixed=false)``: an unknown of initialization: refused likewise.
+* ``start`` and ``fixed`` of a state: ``fixed=true`` makes the start value the initial value;
+  otherwise the initialization system determines the state, from its start value only where
+  nothing else does (as Modelica tools do).
+* ``start`` and ``fixed=true`` of a variable that is not a state: an initial equation
+  ``variable = start`` of the initialization system (initialization.py).
+* ``parameter ... (fixed=false)``: an unknown of the initialization system.
+* ``start`` without ``fixed`` on a variable that is not a state: the Newton start guess of the
+  initialization system.
 * ``stateSelect``: the states are the variables under ``der()`` (no index reduction), so ``never``
   on such a variable and ``always`` on any other are refused; ``avoid`` and ``prefer`` are hints
   that this structure satisfies as far as it allows.
@@ -36,17 +37,6 @@ def check_attributes(class_name: str, variables: dict, states: list[str], discre
                              "embedded back end does no index reduction, so it cannot make it a state",
                              f"write the model with der({name}) (the variable of the differential equation), or "
                              "use StateSelect.prefer or default")
-        if v.fixed and not is_state and name not in discrete_set and v.kind in ("local", "output"):
-            raise BuildError(where, f"'{name}' has fixed=true but is not a state (it appears under no der()): its "
-                             "start value is an initial equation, and the embedded back end solves no "
-                             "initialization system, so it would be dropped",
-                             f"put the start value with fixed=true on the state that determines '{name}' (the "
-                             "variable under der()), computed from the value wanted for it")
-        if v.kind == "parameter" and v.fixed is False:
-            raise BuildError(where, f"parameter '{name}' has fixed=false: it is an unknown of the initialization, "
-                             "which the embedded back end does not solve, so it would keep its start value",
-                             f"bind '{name}' to an expression of other parameters (parameter Real {name} = ...), "
-                             "or build with COMPILER=omc")
         if v.nominal_given and v.nominal is None:
             raise BuildError(where, f"the nominal value of '{name}' is not a literal number",
                              "write a number, e.g. nominal=1e-3")

@@ -9,6 +9,7 @@ from pathlib import Path
 from .codegen import generate_model_c
 from .documentation import index_html
 from .frontend import FlatModel
+from .initialization import initialization
 from .layout import make_layout
 from .metadata import generation_time, stamp_generation_time
 from .model_description import model_description_xml
@@ -26,10 +27,11 @@ def generate_sources(flat: FlatModel, model_identifier: str) -> tuple[str, bytes
     the FMU's interface or equations do.
     """
     sorted_model = sort_equations(flat)
-    blocks = solve_blocks(flat, sorted_model)
-    layout = make_layout(flat)
+    blocks = solve_blocks(flat.class_name, flat.equations, sorted_model.blocks)
+    init = initialization(flat)
+    layout = make_layout(flat, init)
     placeholder = "{00000000-0000-0000-0000-000000000000}"
-    draft_c = generate_model_c(flat, layout, blocks, placeholder)
+    draft_c = generate_model_c(flat, layout, blocks, placeholder, init)
     draft_xml = model_description_xml(flat, layout, sorted_model, model_identifier, placeholder)
     digest = hashlib.sha256(draft_c.encode() + draft_xml).hexdigest()
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"brakebywire:{digest}")) + "}"

@@ -92,6 +92,7 @@ class FlatModel:
     discrete: list[str]              # variables assigned only in when-equations (discrete states)
     pre: list[sympy.Symbol]          # variables whose left limit pre() the updates read
     assertions: list[Assertion]
+    initial_equations: list[Equation]  # the initial equation sections (initialization.py solves them)
 
 
 def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> FlatModel:
@@ -210,12 +211,13 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
             raise BuildError(class_name, f"der() of {variables[name].kind} '{name}'",
                              "take der() of continuous variables only")
     check_attributes(class_name, variables, states, discrete)
-    _apply_initial_equations(class_name, flat.get("initial_equations", []), variables, states, sources, translator)
+    initial_equations = _initial_equations(class_name, flat.get("initial_equations", []), sources, translator)
     return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
                      variables=variables, equations=equations, relations=relations, states=states,
                      experiment=_experiment(class_name, sources), samples=samples, updates=updates,
                      discrete=discrete, pre=sorted(translator.pre_used, key=str),
-                     assertions=_assertions(class_name, flat.get("assert_equations", []), sources, translator))
+                     assertions=_assertions(class_name, flat.get("assert_equations", []), sources, translator),
+                     initial_equations=initial_equations)
 
 
 def _class_position(class_name: str, sources: dict[int, tuple[str, str]]) -> str:
@@ -387,30 +389,20 @@ def _equations(class_name: str, raw_equations: list[dict[str, Any]], raw_variabl
     return equations
 
 
-def _apply_initial_equations(class_name: str, raw_equations: list[dict[str, Any]], variables: dict[str, Variable],
-                             states: list[str], sources: dict[int, tuple[str, str]], translator: Translator) -> None:
-    """Initial equations of the form state = f(parameters) become that state's start value.
-
-    Anything else (an initial equation on derivatives or algebraic variables, a steady-state
-    condition) would need an initialization system, which the embedded back end does not build.
-    """
-    parameters = {v.symbol for v in variables.values() if v.kind == "parameter"}
-    by_symbol = {variables[name].symbol: variables[name] for name in states}
+def _initial_equations(class_name: str, raw_equations: list[dict[str, Any]], sources: dict[int, tuple[str, str]],
+                       translator: Translator) -> list[Equation]:
+    """The initial equations as residuals (relations evaluated directly: initialization is one instant)."""
+    equations = []
     for raw in raw_equations:
         where = _origin(raw.get("span"), sources, "initial equation")
         translator.where = f"{class_name}, initial equation {where}"
         residual = translator.expression(raw["residual"], events=False)
-        unknowns = residual.free_symbols - parameters
-        state = next(iter(unknowns)) if len(unknowns) == 1 else None
-        slope = residual.diff(state) if state in by_symbol else sympy.Integer(0)
-        if state not in by_symbol or slope == 0 or slope.free_symbols - parameters:
-            raise BuildError(class_name, f"initial equation {where} is not of the form state = f(parameters)",
-                             "write it as a start value with fixed=true, or build with COMPILER=omc")
-        if by_symbol[state].fixed:
-            raise BuildError(class_name, f"over-determined initialization: '{state}' has fixed=true and the initial "
-                             f"equation {where} also sets it:\n    {by_symbol[state].declaration}",
-                             f"remove fixed=true from '{state}' or remove the initial equation")
-        by_symbol[state].start = -residual.xreplace({state: sympy.Integer(0)}) / slope
+        if isinstance(residual, Matrix):
+            raise BuildError(translator.where, "array initial equations are not supported",
+                             "write the initial equation for each element")
+        equations.append(Equation(residual=as_number(residual), origin=where))
+    translator.where = class_name
+    return equations
 
 
 def _assertions(class_name: str, raw_asserts: list[dict[str, Any]], sources: dict[int, tuple[str, str]],

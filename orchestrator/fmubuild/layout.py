@@ -16,8 +16,8 @@ combinations chosen here are ones the FMI 2.0 standard allows (section 2.2.7, ta
   discrete state (when-equations)    output or local / discrete / exact
   Boolean unknown                    output or local / discrete / calculated
 
-A state's start value is its initial value whether or not it is declared fixed: the embedded
-back end has no initial equations that could determine it otherwise.
+  state, parameter fixed=false, when   output or local / continuous / calculated, and
+  the initialization system computes it  calculatedParameter / fixed / calculated (initialization.py)
 """
 from __future__ import annotations
 
@@ -28,6 +28,7 @@ import sympy
 
 from .errors import BuildError
 from .frontend import FlatModel, Variable
+from .initialization import Initialization
 from .translate import derivative_symbol
 
 KIND_PARAMETER, KIND_CALCULATED, KIND_INPUT, KIND_EXACT_START, KIND_COMPUTED = range(5)
@@ -75,9 +76,13 @@ def _literal(expr: sympy.Expr | None) -> float | None:
     return float(expr)
 
 
-def make_layout(model: FlatModel) -> Layout:
-    """Assign indices: parameters, inputs, states, derivatives, then the other unknowns."""
+def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
+    """Assign indices: parameters, inputs, states, derivatives, then the other unknowns.
+
+    ``init``: the initialization system, which computes some states and the free parameters."""
     where = model.class_name
+    computed_states = init.computed_states if init else set()
+    free_parameters = init.free_parameters if init else set()
     variables = model.variables
     parameters = [v for v in variables.values() if v.kind == "parameter"]
     inputs = [v for v in variables.values() if v.kind == "input"]
@@ -110,6 +115,8 @@ def make_layout(model: FlatModel) -> Layout:
     # (an array size, say): changing it would change nothing, so it is exposed as a constant.
     used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations),
                                           *(u.expression.free_symbols for u in model.updates),
+                                          *(e.residual.free_symbols for e in model.initial_equations),
+                                          *(a.condition.free_symbols for a in model.assertions),
                                           *(s.start.free_symbols | s.interval.free_symbols for s in model.samples))
     for v in variables.values():
         for expr in (v.binding, v.start):
@@ -117,6 +124,10 @@ def make_layout(model: FlatModel) -> Layout:
                 used |= expr.free_symbols
 
     def add_parameter(v: Variable) -> None:
+        if v.name in free_parameters:   # fixed=false: computed by the initialization system
+            add(v.name, v.symbol, v.value_type, "calculatedParameter", "fixed", "calculated", KIND_CALCULATED,
+                None, None, v)
+            return
         value = v.binding if v.binding is not None else v.start
         if value is None:
             raise BuildError(where, f"parameter '{v.name}' has no value", "give it a binding, e.g. = 1.0")
@@ -143,7 +154,9 @@ def make_layout(model: FlatModel) -> Layout:
     for v in states:
         causality = "output" if v.kind == "output" else "local"
         literal = _literal(v.start) if v.start is not None else 0.0
-        if literal is not None:
+        if v.name in computed_states:
+            slot = add(v.name, v.symbol, "Real", causality, "continuous", "calculated", KIND_COMPUTED, None, None, v)
+        elif literal is not None:
             slot = add(v.name, v.symbol, "Real", causality, "continuous", "exact", KIND_EXACT_START, literal, None, v)
         else:
             slot = add(v.name, v.symbol, "Real", causality, "continuous", "calculated", KIND_COMPUTED, None,
@@ -203,7 +216,7 @@ def _derivative_unit(unit: str | None) -> str | None:
 
 def _calculated_order(where: str, slots: list[Slot]) -> list[Slot]:
     """Calculated parameters sorted so that each comes after those it uses."""
-    calculated = {s.symbol: s for s in slots if s.causality == "calculatedParameter"}
+    calculated = {s.symbol: s for s in slots if s.causality == "calculatedParameter" and s.start_expression is not None}
     graph = nx.DiGraph()
     graph.add_nodes_from(calculated)
     for symbol, slot in calculated.items():

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import sympy
 
 from .errors import BuildError
-from .frontend import FlatModel
-from .structure import SortedModel
+from .frontend import Equation
+from .structure import Block
 from .symbolic import EventRelation, IfExpr
 
 LARGEST_LOOP = 60  # dense Newton in generated code; larger loops need tearing, which we do not do
@@ -44,18 +44,18 @@ class Loop:
 SolvedBlock = Assignment | Loop
 
 
-def solve_blocks(model: FlatModel, sorted_model: SortedModel) -> list[SolvedBlock]:
-    """One Assignment or Loop per block, in evaluation order."""
+def solve_blocks(class_name: str, equations: list[Equation], blocks: list[Block]) -> list[SolvedBlock]:
+    """One Assignment or Loop per block (indices into ``equations``), in evaluation order."""
     solved: list[SolvedBlock] = []
-    for block in sorted_model.blocks:
-        residuals = [model.equations[i].residual for i in block.equations]
-        origins = [model.equations[i].origin for i in block.equations]
+    for block in blocks:
+        residuals = [equations[i].residual for i in block.equations]
+        origins = [equations[i].origin for i in block.equations]
         if len(block.unknowns) == 1:
             explicit = _solve_scalar(residuals[0], block.unknowns[0])
             if explicit is not None:
                 solved.append(Assignment(block.unknowns[0], explicit, origins[0]))
                 continue
-        solved.append(_loop(model.class_name, block.unknowns, residuals, origins))
+        solved.append(_loop(class_name, block.unknowns, residuals, origins))
     return solved
 
 

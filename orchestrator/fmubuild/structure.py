@@ -63,7 +63,7 @@ def sort_equations(model: FlatModel) -> SortedModel:
     # Candidates in a fixed order (sets of symbols iterate in hash order, which changes between
     # processes), so that matching, blocks and generated code are the same on every build.
     candidates = [sorted(solvable_symbols(eq.residual) & unknown_set, key=str) for eq in model.equations]
-    solved_by = _match(candidates)
+    solved_by = match(candidates)
     matched = set(solved_by.values())
     unmatched_equations = [i for i in range(n_eq) if i not in matched]
     if unmatched_equations:
@@ -74,37 +74,49 @@ def sort_equations(model: FlatModel) -> SortedModel:
                          f"{', '.join(unmatched_unknowns)}:\n    {listed}",
                          "check for equations that over-determine some variables while others have none "
                          "(a higher-index DAE also shows this; the embedded back end does no index reduction)")
+    blocks = sorted_blocks([eq.residual for eq in model.equations], solved_by)
+    dependencies: dict[sympy.Symbol, set[sympy.Symbol]] = {}
+    known_inputs = {model.variables[n].symbol for n in model.states} | \
+                   {v.symbol for v in model.variables.values() if v.kind == "input"}
+    for block in blocks:
+        used = set().union(*(model.equations[i].residual.free_symbols for i in block.equations))
+        depends = used & known_inputs
+        for symbol in used & unknown_set:
+            if symbol not in block.unknowns:
+                depends |= dependencies[symbol]
+        for symbol in block.unknowns:
+            dependencies[symbol] = depends
+    return SortedModel(blocks=blocks, unknowns=unknowns, dependencies=dependencies)
+
+
+def sorted_blocks(residuals: list[sympy.Expr], solved_by: dict[sympy.Symbol, int]) -> list[Block]:
+    """The strongly connected components of the equations matched in ``solved_by`` (unknown ->
+    index into residuals), in an evaluation order (each block after those computing what it uses)."""
     unknown_of = {i: symbol for symbol, i in solved_by.items()}
+    indices = sorted(unknown_of)
     dependency_graph = nx.DiGraph()
-    dependency_graph.add_nodes_from(range(n_eq))
-    for i, equation in enumerate(model.equations):
-        for symbol in sorted(equation.residual.free_symbols & unknown_set, key=str):
+    dependency_graph.add_nodes_from(indices)
+    for i in indices:
+        for symbol in sorted(residuals[i].free_symbols & set(solved_by), key=str):
             j = solved_by[symbol]
             if j != i:
                 dependency_graph.add_edge(j, i)
     condensed = nx.condensation(dependency_graph)
     first_equation = {c: min(condensed.nodes[c]["members"]) for c in condensed}
-    blocks: list[Block] = []
-    dependencies: dict[sympy.Symbol, set[sympy.Symbol]] = {}
-    known_inputs = {model.variables[n].symbol for n in model.states} | \
-                   {v.symbol for v in model.variables.values() if v.kind == "input"}
+    blocks = []
     for component in nx.lexicographical_topological_sort(condensed, key=first_equation.__getitem__):
         members = sorted(condensed.nodes[component]["members"])
-        block_unknowns = [unknown_of[i] for i in members]
-        used = set().union(*(model.equations[i].residual.free_symbols for i in members))
-        depends = used & known_inputs
-        for symbol in used & unknown_set:
-            if symbol not in block_unknowns:
-                depends |= dependencies[symbol]
-        for symbol in block_unknowns:
-            dependencies[symbol] = depends
-        blocks.append(Block(equations=members, unknowns=block_unknowns))
-    return SortedModel(blocks=blocks, unknowns=unknowns, dependencies=dependencies)
+        blocks.append(Block(equations=members, unknowns=[unknown_of[i] for i in members]))
+    return blocks
 
 
-def _match(candidates: list[list[sympy.Symbol]]) -> dict[sympy.Symbol, int]:
-    """Maximum matching unknown -> equation by augmenting paths, trying candidates in order."""
-    solved_by: dict[sympy.Symbol, int] = {}
+def match(candidates: list[list[sympy.Symbol]], solved_by: dict[sympy.Symbol, int] | None = None,
+          equations: range | None = None) -> dict[sympy.Symbol, int]:
+    """Maximum matching unknown -> equation by augmenting paths, trying candidates in order.
+
+    ``solved_by``: a matching to extend (its equations stay matched); ``equations``: the
+    equations to add (all by default)."""
+    solved_by = {} if solved_by is None else solved_by
 
     def augment(equation: int, visited: set[sympy.Symbol]) -> bool:
         for symbol in candidates[equation]:
@@ -116,6 +128,6 @@ def _match(candidates: list[list[sympy.Symbol]]) -> dict[sympy.Symbol, int]:
                 return True
         return False
 
-    for equation in range(len(candidates)):
+    for equation in range(len(candidates)) if equations is None else equations:
         augment(equation, set())
     return solved_by

@@ -76,8 +76,14 @@ fmi2Status instance_update(Instance *inst)
     if (!inst->dirty) {
         return fmi2OK;
     }
+    inst->model.failure = NULL;
     if (inst->state == STATE_INITIALIZATION) {
         model_compute_parameters(&inst->model, 1);
+        if (model_initialize(&inst->model) != 0) {
+            instance_log(inst, fmi2Error, "logStatusError", "at t = %g: %s", inst->model.time,
+                         inst->model.failure ? inst->model.failure : "initialization failed");
+            return fmi2Error;
+        }
     }
     /* Co-Simulation inputs set between steps jump at the communication point: an event there, so
      * the relations follow them before the outputs are read. */
@@ -85,7 +91,6 @@ fmi2Status instance_update(Instance *inst)
     if (input_event) {
         inst->model.event_mode = 1;
     }
-    inst->model.failure = NULL;
     int failed = model_evaluate(&inst->model);
     if (input_event) {
         inst->model.event_mode = 0;

@@ -58,6 +58,9 @@ extern const char *const model_variable_name[];
 void model_set_start_values(ModelData *m);
 /* Calculated parameters and start values that depend on parameters. */
 void model_compute_parameters(ModelData *m, int initialize_states);
+/* The initialization system (initialization.py): the states and parameters it computes, from
+ * the parameters, the fixed start values and the inputs; 0 on success (else m->failure says why). */
+int model_initialize(ModelData *m);
 /* All unknowns from time, states, inputs and parameters; 0 on success. */
 int model_evaluate(ModelData *m);
 /* model_n_relations event indicators from the current values. */

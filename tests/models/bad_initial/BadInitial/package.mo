@@ -1,7 +1,7 @@
-package BadInitial "A steady-state initial equation, which needs an initialization system"
+package BadInitial "A steady-state initial equation on a state that is also fixed: over-determined"
   model Broken
     input Real u;
-    Real x;
+    Real x(start = 0, fixed = true);
   initial equation
     der(x) = 0;
   equation
