@@ -67,7 +67,8 @@ REFUSED: dict[str, list[str]] = {
                                "add an initial equation that determines p"],
     "ParameterNominal": ["Conformance/ParameterNominal.mo:4:", "nominal value of 'x' is not a literal number"],
     "PartialDecay": ["Conformance/PartialDecay.mo:2:", "the class is partial"],
-    "BouncingBall": ["Conformance/BouncingBall.mo:11:", "when-conditions other than sample(start, interval)"],
+    "WhenReadsAssigned": ["Conformance/WhenReadsAssigned.mo:12:", "the update of 'b' reads a, which when-equations "
+                          "assign, at the event", "read it as pre(a)"],
 }
 
 # model -> texts of the error that fmi2ExitInitializationMode logs (built, but fails to initialize)
@@ -77,9 +78,13 @@ FAILS_TO_INITIALIZE = {
 }
 
 
+# hybrid models, checked by their own tests below
+HYBRID = ("BouncingBall", "WhenOperators")
+
+
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory) -> dict[str, Path]:
-    targets = [Target(name, f"Conformance.{name}") for name in [*SUPPORTED, *FAILS_TO_INITIALIZE]]
+    targets = [Target(name, f"Conformance.{name}") for name in [*SUPPORTED, *FAILS_TO_INITIALIZE, *HYBRID]]
     return build_fmus(targets, LIBRARY, tmp_path_factory.mktemp("conformance"))
 
 
@@ -109,10 +114,10 @@ def _simulate(fmu: Path, fmi_type: str, **options) -> np.ndarray:
 
 def test_every_model_of_the_package_is_in_the_suite():
     names = (LIBRARY / "package.order").read_text().split()
-    assert sorted(names) == sorted([*SUPPORTED, *REFUSED, *FAILS_TO_INITIALIZE])
+    assert sorted(names) == sorted([*SUPPORTED, *REFUSED, *FAILS_TO_INITIALIZE, *HYBRID])
 
 
-@pytest.mark.parametrize("name", SUPPORTED)
+@pytest.mark.parametrize("name", [*SUPPORTED, *HYBRID])
 def test_supported_model_validates(fmus, name):
     assert validate_fmu(str(fmus[name])) == []
 
@@ -193,3 +198,65 @@ def test_a_failed_initialization_names_its_equations(fmus, name, fmi_type):
         _simulate(fmus[name], fmi_type, logger=logger)
     for text in FAILS_TO_INITIALIZE[name]:
         assert any(text in m for m in messages), (text, messages)
+
+
+def _bounce_times(g: float = 9.81, e: float = 0.8, h0: float = 1.0, until: float = 2.0) -> list[float]:
+    """Analytic bounce times [s]: fall time sqrt(2 h0/g), then flights 2 e^k v1/g."""
+    times = [math.sqrt(2 * h0 / g)]
+    v1 = g * times[0]
+    while times[-1] + 2 * e ** len(times) * v1 / g < until:
+        times.append(times[-1] + 2 * e ** len(times) * v1 / g)
+    return times
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_the_bouncing_ball_bounces_at_the_analytic_times(fmus, fmi_type):
+    result = _simulate(fmus["BouncingBall"], fmi_type, output=["h", "v", "t_bounce", "n"])
+    expected = _bounce_times()
+    assert len(expected) == 3 and int(result["n"][-1]) == 3
+    found = sorted({float(t) for t, n in zip(result["t_bounce"], result["n"]) if n > 0})
+    # measured: ME 1.7e-8 s, CS 1.3e-8 s (the issue asks for 1e-6 s)
+    np.testing.assert_allclose(found, expected, rtol=0, atol=2e-7)
+    assert result["h"].min() > -1e-9   # never below the floor by more than the event band
+
+
+def _at(result: np.ndarray, t: float, name: str) -> float:
+    """The value recorded at the last output point at or before t."""
+    return float(result[name][np.searchsorted(result["time"], t + 1e-9) - 1])
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_elsewhen_edge_change_and_initial_fire_as_modelica_says(fmus, fmi_type):
+    names = ["x", "late", "t_late", "marker", "count", "changes"]
+    result = _simulate(fmus["WhenOperators"], fmi_type, output=names)
+    assert _at(result, 0.2, "marker") == 10 and _at(result, 0.3, "marker") == 20   # initial(), then elsewhen
+    assert _at(result, 0.4, "late") == 0 and _at(result, 0.6, "late") == 1
+    # edge(late) at x = 0.5; measured: 2.0e-10 s after it (the event band) in ME and CS
+    assert _at(result, 0.4, "t_late") == -1 and abs(_at(result, 0.6, "t_late") - 0.5) < 2e-9
+    assert (_at(result, 0.7, "count"), _at(result, 0.8, "count")) == (0, 1)
+    # change(count) fires in the event iteration of the same instant
+    assert (_at(result, 0.7, "changes"), _at(result, 0.8, "changes"), _at(result, 1.0, "changes")) == (0, 1, 1)
+
+
+def test_terminal_fires_in_fmi2_terminate(fmus):
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = fmus["WhenOperators"]
+    description = read_model_description(str(fmu))
+    references = {v.name: v.valueReference for v in description.modelVariables}
+    slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)),
+                      modelIdentifier=description.coSimulation.modelIdentifier, instanceName="terminal")
+    slave.instantiate()
+    try:
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        for k in range(10):
+            slave.doStep(currentCommunicationPoint=0.1 * k, communicationStepSize=0.1)
+        assert slave.getReal([references["x_end"]]) == [0.0]
+        slave.terminate()
+        x_end, = slave.getReal([references["x_end"]])
+    finally:
+        slave.freeInstance()
+    assert abs(x_end - 1.0) < 1e-9

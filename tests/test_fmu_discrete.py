@@ -90,7 +90,7 @@ def test_controller_fmus_build_and_validate(controllers):
 @pytest.mark.parametrize("model, text", [
     ("ReadsCurrent", ["FmuDiscrete.ReadsCurrent", "package.mo:", "the update of 'x' reads u at the event",
                       "through pre()"]),
-    ("StateEventWhen", ["FmuDiscrete.StateEventWhen", "package.mo:", "when-conditions other than sample"]),
+    ("StateEventWhen", ["FmuDiscrete.StateEventWhen", "package.mo:", "sample() combined with other conditions"]),
 ])
 def test_unsupported_when_equations_are_refused_naming_the_equation(tmp_path, model, text):
     (outcome,) = build_all([Target(model, f"FmuDiscrete.{model}")], LIBRARY, tmp_path, "embedded")

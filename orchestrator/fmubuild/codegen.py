@@ -60,6 +60,7 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
         f"const size_t model_n_booleans = {len(booleans)};",
         f"const size_t model_n_samples = {len(model.samples)};",
         f"const size_t model_n_pre = {len(model.pre)};",
+        f"const size_t model_n_when_branches = {sum(len(c.branches) for c in model.whens)};",
         _array("size_t", "model_state_index", [str(s.index) for s in layout.states]),
         _array("size_t", "model_derivative_index", [str(s.index) for s in layout.derivatives]),
         _array("double", "model_state_nominal", [repr(float(s.nominal or 1.0)) for s in layout.states]),
@@ -120,6 +121,7 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
         lines += ["    (void)m;", "    (void)z;"]
     lines += ["}", ""]
     lines += _discrete_functions(model, index_of, printer)
+    lines += _when_functions(model, index_of, printer)
     return "\n".join(lines)
 
 
@@ -169,6 +171,40 @@ def _discrete_functions(model: FlatModel, index_of: dict[sympy.Symbol, int], pri
     if not model.samples:
         lines.append("    (void)active;")
     lines += ["    (void)r;", "}", ""]
+    return lines
+
+
+def _when_functions(model: FlatModel, index_of: dict[sympy.Symbol, int], printer: ModelCodePrinter) -> list[str]:
+    """model_when_conditions and model_when_update (see runtime/model.h)."""
+    branches = [b for chain in model.whens for b in chain.branches]
+    lines = ["void model_when_conditions(ModelData *m)", "{", "    double *r = m->r;"]
+    for k, branch in enumerate(branches):
+        lines.append(f"    m->when_pre[{k}] = ({printer.code(branch.condition)}) ? 1 : 0;")
+    lines += ["    (void)r;", "}", "", "int model_when_update(ModelData *m)", "{", "    double *r = m->r;",
+              "    int result = 0;"]
+    if branches:
+        lines.append(f"    int now[{len(branches)}];")
+    for k, branch in enumerate(branches):
+        lines.append(f"    now[{k}] = ({printer.code(branch.condition)}) ? 1 : 0; /* {_comment(branch.origin)} */")
+    k = 0
+    for chain in model.whens:
+        keyword = "if"
+        for branch in chain.branches:
+            lines.append(f"    {keyword} (now[{k}] && !m->when_pre[{k}]) {{")
+            targets = [(index_of[u.target], u.expression, u.origin) for u in branch.updates] + \
+                      [(index_of[r.state], r.expression, r.origin) for r in branch.reinits]
+            # every right-hand side from the values before the branch (they read no target but through pre())
+            for j, (_, expression, origin) in enumerate(targets):
+                lines.append(f"        double value_{j} = {printer.code(expression)}; /* {_comment(origin)} */")
+            for j, (index, _, _) in enumerate(targets):
+                lines.append(f"        r[{index}] = value_{j};")
+            lines.append(f"        result |= {3 if branch.reinits else 1};")
+            lines.append("    }")
+            keyword = "else if"
+            k += 1
+    for k in range(len(branches)):
+        lines.append(f"    m->when_pre[{k}] = now[{k}];")
+    lines += ["    (void)r;", "    return result;", "}", ""]
     return lines
 
 

@@ -6,7 +6,7 @@ from sympy.printing.c import C99CodePrinter
 
 from .errors import BuildError
 from .symbolic import EventRelation, IfExpr
-from .translate import TIME
+from .translate import INITIAL, TERMINAL, TIME
 
 
 class ModelCodePrinter(C99CodePrinter):
@@ -23,6 +23,10 @@ class ModelCodePrinter(C99CodePrinter):
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         if expr == TIME:
             return "m->time"
+        if expr == INITIAL:
+            return "m->initial"
+        if expr == TERMINAL:
+            return "m->terminal"
         if expr in self.pre_index:
             return f"m->pre[{self.pre_index[expr]}]"
         if expr not in self.index_of:

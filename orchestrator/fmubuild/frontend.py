@@ -16,7 +16,7 @@ import rumoca
 import sympy
 
 from .attributes import check_attributes
-from .discrete import DiscreteUpdate, Sample, when_equations
+from .discrete import DiscreteUpdate, Sample, WhenChain, when_equations
 from .errors import BuildError
 from .translate import Matrix, RelationTable, Translator, as_number, element_name
 
@@ -89,6 +89,7 @@ class FlatModel:
     experiment: Experiment
     samples: list[Sample]
     updates: list[DiscreteUpdate]
+    whens: list[WhenChain]           # when-equations on state and time events (discrete.py)
     discrete: list[str]              # variables assigned only in when-equations (discrete states)
     pre: list[sympy.Symbol]          # variables whose left limit pre() the updates read
     assertions: list[Assertion]
@@ -201,21 +202,26 @@ def _build_flat_model(class_name: str, flat: dict[str, Any], sources: dict[int, 
     variables = _variables(raw_variables, flat.get("variable_type_names", {}), constants, parameters, translator,
                            flat.get("variable_final_flags") or {}, sources)
     equations = _equations(class_name, flat["equations"], raw_variables, variables, sources, translator)
-    samples, updates = when_equations(class_name, flat.get("when_chains", []), variables, translator,
-                                      lambda span, fallback: _origin(span, sources, fallback))
-    discrete = list(dict.fromkeys(str(u.target) for u in updates))
+    samples, updates, whens = when_equations(class_name, flat.get("when_chains", []), variables, translator,
+                                             lambda span, fallback: _origin(span, sources, fallback))
+    event_updates = [u for chain in whens for branch in chain.branches for u in branch.updates]
+    discrete = list(dict.fromkeys(str(u.target) for u in updates + event_updates))
     derivative_names = {str(s) for eq in equations for s in eq.residual.free_symbols if str(s).startswith("der(")}
     states = [name for name in variables if f"der({name})" in derivative_names]
     for name in states:
         if variables[name].kind in ("parameter", "input"):
             raise BuildError(class_name, f"der() of {variables[name].kind} '{name}'",
                              "take der() of continuous variables only")
+    for reinit in (r for chain in whens for branch in chain.branches for r in branch.reinits):
+        if str(reinit.state) not in states:
+            raise BuildError(reinit.origin, f"reinit of '{reinit.state}', which is not a state (it appears under no "
+                             "der())", "reinit a variable that appears under der()")
     check_attributes(class_name, variables, states, discrete)
     initial_equations = _initial_equations(class_name, flat.get("initial_equations", []), sources, translator)
     return FlatModel(class_name=class_name, description=str(flat.get("model_description") or ""),
                      variables=variables, equations=equations, relations=relations, states=states,
                      experiment=_experiment(class_name, sources), samples=samples, updates=updates,
-                     discrete=discrete, pre=sorted(translator.pre_used, key=str),
+                     discrete=discrete, pre=sorted(translator.pre_used, key=str), whens=whens,
                      assertions=_assertions(class_name, flat.get("assert_equations", []), sources, translator),
                      initial_equations=initial_equations)
 

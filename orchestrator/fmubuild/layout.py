@@ -91,9 +91,12 @@ def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
     others = [v for v in variables.values() if v.kind in ("local", "output") and v.name not in model.states
               and v.name not in model.discrete]
     for v in inputs + states + discrete + others:
+        if v.value_type == "Integer" and v in discrete:
+            continue
         if v.value_type != "Real" and (v.value_type != "Boolean" or v.kind == "input" or v.name in model.states):
             raise BuildError(where, f"{v.value_type} {v.kind} '{v.name}' is not supported by the embedded back end",
-                             "declare it as Real (Boolean is supported for discrete and algebraic variables)")
+                             "declare it as Real (Boolean is supported for discrete and algebraic variables, "
+                             "Integer for variables assigned in when-equations)")
     slots: list[Slot] = []
     counters = {"Real": 0, "Integer": 0, "Boolean": 0}
 
@@ -116,6 +119,11 @@ def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
     used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations),
                                           *(u.expression.free_symbols for u in model.updates),
                                           *(e.residual.free_symbols for e in model.initial_equations),
+                                          *(b.condition.free_symbols for c in model.whens for b in c.branches),
+                                          *(u.expression.free_symbols for c in model.whens for b in c.branches
+                                            for u in b.updates),
+                                          *(r.expression.free_symbols for c in model.whens for b in c.branches
+                                            for r in b.reinits),
                                           *(a.condition.free_symbols for a in model.assertions),
                                           *(s.start.free_symbols | s.interval.free_symbols for s in model.samples))
     for v in variables.values():

@@ -17,6 +17,8 @@ from .errors import BuildError
 from .symbolic import RELATION_OPERATORS, IfExpr, EventRelation, make_event_relation, plain_relation
 
 TIME = sympy.Symbol("time", real=True)
+INITIAL = sympy.Symbol("initial()", real=True)    # 1 during initialization (and its event iteration)
+TERMINAL = sympy.Symbol("terminal()", real=True)  # 1 in fmi2Terminate
 Matrix = sympy.ImmutableMatrix
 
 
@@ -214,6 +216,8 @@ class Translator:
             return self.expression(raw[0], events)
         if name == "Pre":
             return self._pre(raw[0])
+        if name in ("Edge", "Change", "Initial", "Terminal"):
+            return self._event_operator(name, raw)
         if name in ("Zeros", "Ones", "Fill"):
             return self._filled(name, raw)
         args = [self.expression(a, events) for a in raw]
@@ -241,7 +245,7 @@ class Translator:
     def _pre(self, node: dict[str, Any]) -> sympy.Basic:
         if not self.in_when:
             raise BuildError(self.where, "pre() outside a when-equation is not supported by the embedded back end",
-                             "use pre() only in the body of a when sample(...) equation, or build with COMPILER=omc")
+                             "use pre() only in when-equations, or build with COMPILER=omc")
         value = self.expression(node, False)
         variables = list(value) if isinstance(value, Matrix) else [value]
         if not all(isinstance(v, sympy.Symbol) for v in variables):
@@ -250,6 +254,20 @@ class Translator:
         if isinstance(value, Matrix):
             return value.applyfunc(pre_symbol)
         return pre_symbol(value)
+
+    def _event_operator(self, name: str, raw: list[dict[str, Any]]) -> sympy.Basic:
+        """edge(b), change(v), initial(), terminal(): in when-conditions (and bodies) only."""
+        if not self.in_when:
+            raise BuildError(self.where, f"{name.lower()}() outside a when-equation is not supported by the embedded "
+                             "back end", f"use {name.lower()}() in a when-condition, or build with COMPILER=omc")
+        if name in ("Initial", "Terminal"):
+            return INITIAL if name == "Initial" else TERMINAL
+        value, before = self.expression(raw[0], False), self._pre(raw[0])
+        if isinstance(value, Matrix):
+            raise BuildError(self.where, f"{name.lower()}() of an array", "apply it to a scalar variable")
+        if name == "Edge":
+            return sympy.And(plain_relation(">", value, sympy.Float(0.5)), plain_relation("<", before, sympy.Float(0.5)))
+        return sympy.Ne(value, before, evaluate=False)
 
     def _filled(self, name: str, raw: list[dict[str, Any]]) -> Matrix:
         """zeros(n[, m]), ones(n[, m]), fill(value, n[, m])."""

@@ -164,9 +164,16 @@ static int restart(Instance *inst)
     return 0;
 }
 
-/* Re-evaluate the relations at the current point (an event), then freeze them again. */
+/* Re-evaluate the relations at the current point (an event), iterate the when-equations, then
+ * freeze the relations again. */
 static int handle_event(Instance *inst)
 {
+    if (model_n_when_branches > 0) {
+        int reinitialized = 0;
+        int failed = events_begin(inst) != 0 || events_iterate(inst, &reinitialized) != 0;
+        inst->model.event_mode = 0;
+        return failed;
+    }
     inst->model.event_mode = 1;
     inst->model.failure = NULL;
     int failed = model_evaluate(&inst->model);
@@ -258,6 +265,15 @@ int cosim_step(Instance *inst, double t, double h)
         int fired = 0;
         if (integrate_to(inst, target) != 0 || samples_fire_due(inst, &fired) != 0) {
             return 1;
+        }
+        if (fired && model_n_when_branches > 0) {
+            int reinitialized = 0;
+            inst->model.event_mode = 1;
+            int failed = events_iterate(inst, &reinitialized);
+            inst->model.event_mode = 0;
+            if (failed) {
+                return 1;
+            }
         }
         if (fired && inst->solver != NULL && restart(inst) != 0) {
             return 1;

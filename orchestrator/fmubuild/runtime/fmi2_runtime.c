@@ -60,6 +60,9 @@ static void reset_to_start(Instance *inst)
     memset(inst->model.r, 0, model_n_variables * sizeof(double));
     memset(inst->model.relation, 0, (model_n_relations + 1) * sizeof(int));
     memset(inst->model.pre, 0, (model_n_pre + 1) * sizeof(double));
+    memset(inst->model.when_pre, 0, (model_n_when_branches + 1) * sizeof(int));
+    inst->model.initial = 0;
+    inst->model.terminal = 0;
     model_set_start_values(&inst->model);
     inst->model.time = 0.0;
     inst->model.event_mode = 1;
@@ -158,12 +161,13 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->indicators = allocate(inst, model_n_relations, sizeof(double));
     inst->states = allocate(inst, model_n_states, sizeof(double));
     inst->model.pre = allocate(inst, model_n_pre + 1, sizeof(double));
+    inst->model.when_pre = allocate(inst, model_n_when_branches + 1, sizeof(int));
     inst->sample_start = allocate(inst, model_n_samples, sizeof(double));
     inst->sample_interval = allocate(inst, model_n_samples, sizeof(double));
     inst->sample_count = allocate(inst, model_n_samples, sizeof(double));
     inst->sample_active = allocate(inst, model_n_samples, sizeof(int));
     if (name == NULL || inst->model.r == NULL || inst->model.relation == NULL || inst->model.work == NULL ||
-        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL || inst->model.pre == NULL ||
+        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL || inst->model.pre == NULL || inst->model.when_pre == NULL ||
         inst->sample_start == NULL || inst->sample_interval == NULL || inst->sample_count == NULL ||
         inst->sample_active == NULL) {
         fmi2FreeInstance(inst);
@@ -193,6 +197,7 @@ void fmi2FreeInstance(fmi2Component c)
     release(inst->indicators);
     release(inst->states);
     release(inst->model.pre);
+    release(inst->model.when_pre);
     release(inst->sample_start);
     release(inst->sample_interval);
     release(inst->sample_count);
@@ -244,7 +249,8 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
         return fmi2Error;
     }
     inst->dirty = 1;
-    if (instance_update(inst) != fmi2OK || samples_schedule(inst) != 0) {
+    if (instance_update(inst) != fmi2OK || samples_schedule(inst) != 0 ||
+        (model_n_when_branches > 0 && events_initialize(inst) != 0)) {
         inst->state = STATE_ERROR;
         return fmi2Error;
     }
@@ -267,6 +273,14 @@ fmi2Status fmi2Terminate(fmi2Component c)
     Instance *inst = (Instance *)c;
     if (not_allowed(inst, "fmi2Terminate", STATE_EVENT | STATE_CONTINUOUS | STATE_STEP_COMPLETE)) {
         return fmi2Error;
+    }
+    if (model_n_when_branches > 0) {   /* terminal() becomes true: the last event */
+        int reinitialized = 0;
+        inst->model.terminal = 1;
+        if (instance_update(inst) != fmi2OK || events_begin(inst) != 0 || events_iterate(inst, &reinitialized) != 0) {
+            inst->state = STATE_ERROR;
+            return fmi2Error;
+        }
     }
     inst->state = STATE_TERMINATED;
     return fmi2OK;
@@ -518,6 +532,11 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 
 fmi2Status fmi2EnterEventMode(fmi2Component c)
 {
+    Instance *inst = (Instance *)c;
+    if (model_n_when_branches > 0 && inst != NULL && inst->state == STATE_CONTINUOUS && events_begin(inst) != 0) {
+        inst->state = STATE_ERROR;
+        return fmi2Error;
+    }
     return change_mode(c, "fmi2EnterEventMode", STATE_EVENT | STATE_CONTINUOUS, STATE_EVENT, 1);
 }
 
@@ -535,12 +554,16 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
     if (instance_update(inst) != fmi2OK) {
         return fmi2Error;
     }
-    /* One evaluation in event mode gives relations and unknowns that agree, and the discrete
-     * updates read only pre() values: no further iteration is needed. */
-    info->newDiscreteStatesNeeded = fmi2False;
+    /* One evaluation in event mode gives relations and unknowns that agree, and the sampled
+     * updates read only pre() values; when-equations on events iterate, one step per call. */
+    int when_fired = 0, reinitialized = 0;
+    if (model_n_when_branches > 0 && events_step(inst, &when_fired, &reinitialized) != 0) {
+        return fmi2Error;
+    }
+    info->newDiscreteStatesNeeded = when_fired ? fmi2True : fmi2False;
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
-    info->valuesOfContinuousStatesChanged = fmi2False;
+    info->valuesOfContinuousStatesChanged = reinitialized ? fmi2True : fmi2False;
     info->nextEventTimeDefined = model_n_samples > 0 ? fmi2True : fmi2False;
     info->nextEventTime = model_n_samples > 0 ? samples_next_time(inst) : 0.0;
     return fmi2OK;

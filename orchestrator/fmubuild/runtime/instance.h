@@ -59,6 +59,13 @@ int samples_schedule(Instance *inst);
 double samples_next_time(const Instance *inst);
 int samples_fire_due(Instance *inst, int *fired);
 
+/* When-equations on events (events.c): left limits into pre() and relations at the event; one
+ * step of firing branches; steps to a fixed point; the initial event (initial() true). */
+int events_begin(Instance *inst);
+int events_step(Instance *inst, int *fired, int *reinitialized);
+int events_iterate(Instance *inst, int *reinitialized);
+int events_initialize(Instance *inst);
+
 /* Co-Simulation integrator: created once per instance, restarted at each initialization. */
 int cosim_create(Instance *inst);
 int cosim_start(Instance *inst);

@@ -25,6 +25,9 @@ typedef struct {
     double *work;       /* scratch for algebraic loops: model_largest_loop * (model_largest_loop + 3) */
     size_t *pivot;      /* scratch for algebraic loops: model_largest_loop */
     const char *failure; /* set by model_evaluate when an algebraic loop did not converge */
+    int *when_pre;      /* value of each when-branch condition before the current event step */
+    int initial;        /* initial(): 1 during initialization and its event iteration */
+    int terminal;       /* terminal(): 1 from fmi2Terminate on */
 } ModelData;
 
 /* Access rules of a variable (what fmi2Set* may do with it). */
@@ -71,6 +74,16 @@ void model_samples(ModelData *m, double *start, double *interval);
 void model_store_pre(ModelData *m);
 /* The discrete updates of the clocks with active[i] nonzero, from pre[] and the parameters. */
 void model_sample_update(ModelData *m, const int *active);
+
+/* When-equations on state and time events (runtime/events.c iterates them):
+ * model_when_conditions stores each branch's condition in when_pre (no branch fires);
+ * model_when_update fires each chain's first branch whose condition became true (now and not
+ * when_pre), assigning its discrete variables and reinitializing its states from the values
+ * before the branch and pre[], then stores the conditions; bit 0 of the result: a branch fired,
+ * bit 1: a state was reinitialized. */
+extern const size_t model_n_when_branches;
+void model_when_conditions(ModelData *m);
+int model_when_update(ModelData *m);
 
 /* Relation i with current value now: re-evaluated in event mode, frozen otherwise. */
 static inline int model_relation(ModelData *m, size_t i, int now)

@@ -37,13 +37,13 @@ package FmuDiscrete "Sampled models that exercise the embedded back end's discre
     end when;
   end ReadsCurrent;
 
-  model StateEventWhen "A when-equation on a state event, which the embedded back end does not translate"
+  model StateEventWhen "sample() combined with a state-event condition, which the embedded back end does not translate"
     input Real u "Input";
     discrete Real x(start=0, fixed=true) "Sampled state";
     output Real y "Output";
   equation
     y = x;
-    when u > 1 then
+    when sample(0, 0.1) and u > 1 then
       x = pre(x) + 1;
     end when;
   end StateEventWhen;
