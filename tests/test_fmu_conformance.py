@@ -260,3 +260,74 @@ def test_terminal_fires_in_fmi2_terminate(fmus):
     finally:
         slave.freeInstance()
     assert abs(x_end - 1.0) < 1e-9
+
+
+def _slave(fmu: Path, name: str):
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    description = read_model_description(str(fmu))
+    slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)),
+                      modelIdentifier=description.coSimulation.modelIdentifier, instanceName=name)
+    slave.instantiate()
+    return slave, {v.name: v.valueReference for v in description.modelVariables}
+
+
+def _steps(slave, t0: float, t1: float, h: float, reference: int) -> list[float]:
+    values = []
+    for k in range(int(round((t1 - t0) / h))):
+        slave.doStep(currentCommunicationPoint=t0 + k * h, communicationStepSize=h)
+        values.append(slave.getReal([reference])[0])
+    return values
+
+
+def test_an_fmu_state_restored_in_a_new_instance_continues_the_run(fmus):
+    fmu = fmus["BouncingBall"]
+    first, references = _slave(fmu, "first")
+    try:
+        first.setupExperiment(startTime=0.0)
+        first.enterInitializationMode()
+        first.exitInitializationMode()
+        _steps(first, 0.0, 0.3, 0.01, references["h"])
+        state = first.getFMUState()
+        serialized = first.serializeFMUState(state)
+        first.freeFMUState(state)
+        original = _steps(first, 0.3, 1.5, 0.01, references["h"])   # through the first bounce
+        bounces = first.getInteger([references["n"]])[0]
+    finally:
+        first.freeInstance()
+    second, _ = _slave(fmu, "second")
+    try:
+        second.setupExperiment(startTime=0.0)
+        second.enterInitializationMode()
+        second.exitInitializationMode()
+        restored = second.deserializeFMUState(serialized)
+        second.setFMUState(restored)
+        second.freeFMUState(restored)
+        again = _steps(second, 0.3, 1.5, 0.01, references["h"])
+        assert second.getInteger([references["n"]])[0] == bounces == 2
+    finally:
+        second.freeInstance()
+    # CVODE restarts from the restored state (the original run continued its step history), so the
+    # runs agree to the integration tolerance (relative 1e-6 by default): measured 2.5e-6 m
+    assert np.max(np.abs(np.array(again) - np.array(original))) < 2.5e-5
+
+
+def test_a_state_of_another_fmu_is_refused(fmus):
+    from fmpy.fmi1 import FMICallException
+
+    ball, _ = _slave(fmus["BouncingBall"], "ball")
+    decay, _ = _slave(fmus["Decay"], "decay")
+    try:
+        for slave in (ball, decay):
+            slave.setupExperiment(startTime=0.0)
+            slave.enterInitializationMode()
+            slave.exitInitializationMode()
+        serialized = ball.serializeFMUState(ball.getFMUState())
+        with pytest.raises(FMICallException):
+            decay.deserializeFMUState(serialized)
+        with pytest.raises(FMICallException):
+            ball.deserializeFMUState(serialized[:-1])
+    finally:
+        ball.freeInstance()
+        decay.freeInstance()

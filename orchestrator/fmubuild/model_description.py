@@ -45,8 +45,8 @@ def model_description_xml(model: FlatModel, layout: Layout, sorted_model: Sorted
         "variableNamingConvention": "structured",
         "numberOfEventIndicators": str(len(model.relations.relations)),
     })
-    common = {"modelIdentifier": model_identifier, "canGetAndSetFMUstate": "false",
-              "canSerializeFMUstate": "false", "providesDirectionalDerivative": "false",
+    common = {"modelIdentifier": model_identifier, "canGetAndSetFMUstate": "true",
+              "canSerializeFMUstate": "true", "providesDirectionalDerivative": "false",
               "canNotUseMemoryManagementFunctions": "false"}
     ET.SubElement(root, "ModelExchange", common)
     ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true",

@@ -27,7 +27,7 @@ SUNDIALS_DIR = PACKAGE_DIR / "sundials"
 """The vendored CVODE subset: include/ (public headers), src/ (sources, private headers), LICENSE, NOTICE."""
 FMI_HEADERS_DIR = Path(fmpy.__file__).parent / "c-code"
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
-RUNTIME_SOURCES = ("fmi2_runtime.c", "cosim_cvode.c", "loop_solver.c", "samples.c", "events.c")
+RUNTIME_SOURCES = ("fmi2_runtime.c", "cosim_cvode.c", "loop_solver.c", "samples.c", "events.c", "fmu_state.c")
 SUNDIALS_SOURCE_PREFIX = "sundials/src/"
 SUNDIALS_SOURCES = tuple(SUNDIALS_SOURCE_PREFIX + p.name for p in sorted((SUNDIALS_DIR / "src").glob("*.c")))
 """The SUNDIALS .c files, as paths in sources/ (compiled once per platform into an archive)."""
