@@ -1,4 +1,8 @@
-"""Numerical linearization of an FMU through its Model Exchange interface.
+"""Linearization of an FMU through its Model Exchange interface.
+
+Where the FMU provides directional derivatives (``providesDirectionalDerivative``, which the
+embedded back end's FMUs do, from the symbolic Jacobian), the columns of A, B, C and D are
+``fmi2GetDirectionalDerivative`` with a unit seed. Otherwise:
 
 At an operating point (states x0, inputs u0) the FMU's derivatives f(x, u) and outputs g(x, u)
 are differentiated by central differences, one state or input at a time:
@@ -46,11 +50,13 @@ class OperatingPoint:
 
 
 def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint, outputs: list[str],
-              rel_step: float = REL_STEP) -> ct.StateSpace:
+              rel_step: float = REL_STEP, directional: bool | None = None) -> ct.StateSpace:
     """The FMU linearized at ``point``: python-control StateSpace from its inputs to ``outputs``.
 
     States are the FMU's continuous states in its own order and units (named after the FMU's
-    variables); the inputs are ordered as in ``point.inputs``.
+    variables); the inputs are ordered as in ``point.inputs``. ``directional``: take the columns
+    from fmi2GetDirectionalDerivative (exact, one call per state or input) instead of central
+    differences; None: where the FMU provides them.
     """
     description = read_model_description(str(fmu))
     if description.modelExchange is None:
@@ -64,6 +70,8 @@ def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint,
     not_states = sorted(set(point.states) - set(state_names))
     if not_states:
         raise ValueError(f"{not_states} are not continuous states of {Path(fmu).name}; states: {state_names}")
+    if directional is None:
+        directional = bool(description.modelExchange.providesDirectionalDerivative)
     model = FMU2Model(guid=description.guid, unzipDirectory=extract(str(fmu)),
                       modelIdentifier=description.modelExchange.modelIdentifier, instanceName="linearize")
     model.instantiate()
@@ -91,8 +99,15 @@ def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint,
             model.getDerivatives(_pointer(derivatives), len(x))
             return derivatives, np.array(model.getReal(output_refs))
 
-        A, C = _jacobian(lambda x: evaluate(x, u0), x0, point.steps(state_names, x0, rel_step))
-        B, D = _jacobian(lambda u: evaluate(x0, u), u0, point.steps(input_names, u0, rel_step))
+        if directional:
+            evaluate(x0, u0)
+            unknowns = [d.variable.valueReference for d in description.derivatives] + output_refs
+            state_refs = [variables[n].valueReference for n in state_names]
+            A, C = _directional_jacobian(model, unknowns, state_refs, len(x0))
+            B, D = _directional_jacobian(model, unknowns, input_refs, len(x0))
+        else:
+            A, C = _jacobian(lambda x: evaluate(x, u0), x0, point.steps(state_names, x0, rel_step))
+            B, D = _jacobian(lambda u: evaluate(x0, u), u0, point.steps(input_names, u0, rel_step))
         model.terminate()
     finally:
         model.freeInstance()
@@ -101,6 +116,14 @@ def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint,
 
 def _pointer(array: np.ndarray):
     return array.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+
+def _directional_jacobian(model: FMU2Model, unknowns: list[int], knowns: list[int], n_states: int
+                          ) -> tuple[np.ndarray, np.ndarray]:
+    """Columns d(derivatives, outputs)/d known, one fmi2GetDirectionalDerivative per known."""
+    columns = np.array([model.getDirectionalDerivative(unknowns, [known], [1.0]) for known in knowns]).T
+    columns = columns.reshape(len(unknowns), len(knowns))
+    return columns[:n_states], columns[n_states:]
 
 
 def _jacobian(function, at: np.ndarray, steps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -88,27 +88,10 @@ def fmus(tmp_path_factory) -> dict[str, Path]:
     return build_fmus(targets, LIBRARY, tmp_path_factory.mktemp("conformance"))
 
 
-_KEPT_CALLBACKS = []
-
-
-def _restore_fmpy_logger() -> None:
-    """FMPy's native logger proxy (fmpy.logging) has one global target: a logger passed to
-    simulate_fmu replaces it, and its ctypes thunk is freed when the call returns, so the next message
-    any FMU logs through FMPy's default callbacks calls freed memory (it crashed test_fmu_plant's
-    fmi2DoStep error test in the full suite). Point the proxy back at FMPy's printLogMessage, through
-    callbacks kept alive for the rest of the session."""
-    from ctypes import byref
-
-    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
-    from fmpy.logging import addLoggerProxy
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
-    addLoggerProxy(byref(callbacks))
-    _KEPT_CALLBACKS.append(callbacks)
-
-
 def _simulate(fmu: Path, fmi_type: str, **options) -> np.ndarray:
+    """FMPy's simulate_fmu. The FMU's messages go to FMPy's default logger (stdout, read with capfd):
+    a logger callback passed here would stay registered in FMPy's native logging proxy after the
+    run and be called, freed, by the next FMU that logs (a crash seen with FMPy 0.3.32)."""
     return simulate_fmu(str(fmu), fmi_type=fmi_type, output_interval=0.01, **options)
 
 
@@ -171,31 +154,20 @@ def test_a_literal_nominal_reaches_the_model_description(fmus):
 
 @pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # FMPy's CVODE callback
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
-def test_a_failed_assert_stops_the_simulation_with_its_message(fmus, fmi_type):
-    messages = []
-
-    def logger(environment, instance, status, category, message):
-        messages.append(message.decode())
-
+def test_a_failed_assert_stops_the_simulation_with_its_message(fmus, fmi_type, capfd):
     # x = exp(-t) passes the limit 0.5 at t = ln 2 = 0.69 s, inside the 1 s run
-    try:
-        with pytest.raises(Exception):
-            _simulate(fmus["Asserted"], fmi_type, stop_time=1.0, logger=logger)
-    finally:
-        _restore_fmpy_logger()
+    with pytest.raises(Exception):
+        _simulate(fmus["Asserted"], fmi_type, stop_time=1.0)
+    messages = capfd.readouterr().out.splitlines()
     assert any("assertion failed: x fell below the limit" in m and "Asserted.mo:7" in m for m in messages), messages
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
 @pytest.mark.parametrize("name", FAILS_TO_INITIALIZE)
-def test_a_failed_initialization_names_its_equations(fmus, name, fmi_type):
-    messages = []
-
-    def logger(environment, instance, status, category, message):
-        messages.append(message.decode())
-
+def test_a_failed_initialization_names_its_equations(fmus, name, fmi_type, capfd):
     with pytest.raises(Exception, match="fmi2ExitInitializationMode"):
-        _simulate(fmus[name], fmi_type, logger=logger)
+        _simulate(fmus[name], fmi_type)
+    messages = capfd.readouterr().out.splitlines()
     for text in FAILS_TO_INITIALIZE[name]:
         assert any(text in m for m in messages), (text, messages)
 

@@ -160,6 +160,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->model.pivot = allocate(inst, model_largest_loop, sizeof(size_t));
     inst->indicators = allocate(inst, model_n_relations, sizeof(double));
     inst->states = allocate(inst, model_n_states, sizeof(double));
+    inst->tangent = allocate(inst, model_n_variables, sizeof(double));
     inst->model.pre = allocate(inst, model_n_pre + 1, sizeof(double));
     inst->model.when_pre = allocate(inst, model_n_when_branches + 1, sizeof(int));
     inst->sample_start = allocate(inst, model_n_samples, sizeof(double));
@@ -167,7 +168,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->sample_count = allocate(inst, model_n_samples, sizeof(double));
     inst->sample_active = allocate(inst, model_n_samples, sizeof(int));
     if (name == NULL || inst->model.r == NULL || inst->model.relation == NULL || inst->model.work == NULL ||
-        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL || inst->model.pre == NULL || inst->model.when_pre == NULL ||
+        inst->model.pivot == NULL || inst->indicators == NULL || inst->states == NULL || inst->tangent == NULL ||
+        inst->model.pre == NULL || inst->model.when_pre == NULL ||
         inst->sample_start == NULL || inst->sample_interval == NULL || inst->sample_count == NULL ||
         inst->sample_active == NULL) {
         fmi2FreeInstance(inst);
@@ -196,6 +198,7 @@ void fmi2FreeInstance(fmi2Component c)
     release(inst->model.pivot);
     release(inst->indicators);
     release(inst->states);
+    release(inst->tangent);
     release(inst->model.pre);
     release(inst->model.when_pre);
     release(inst->sample_start);
@@ -478,13 +481,47 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
                                         const fmi2ValueReference vKnown[], size_t nKnown,
                                         const fmi2Real dvKnown[], fmi2Real dvUnknown[])
 {
-    (void)vUnknown;
-    (void)nUnknown;
-    (void)vKnown;
-    (void)nKnown;
-    (void)dvKnown;
-    (void)dvUnknown;
-    return unsupported(c, "fmi2GetDirectionalDerivative");
+    Instance *inst = (Instance *)c;
+    if (not_allowed(inst, "fmi2GetDirectionalDerivative", RUNNING & ~STATE_ERROR)) {
+        return fmi2Error;
+    }
+    if ((nKnown > 0 && (vKnown == NULL || dvKnown == NULL)) ||
+        (nUnknown > 0 && (vUnknown == NULL || dvUnknown == NULL))) {
+        instance_log(inst, fmi2Error, "logStatusError", "fmi2GetDirectionalDerivative: null array");
+        return fmi2Error;
+    }
+    if (instance_update(inst) != fmi2OK) {
+        return fmi2Error;
+    }
+    double *d = inst->tangent;
+    memset(d, 0, model_n_variables * sizeof(double));
+    for (size_t i = 0; i < nKnown; i++) {
+        size_t index = index_of(TYPE_REAL, vKnown[i]);
+        int known = index < model_n_variables && model_variable_kind[index] == KIND_INPUT;
+        for (size_t k = 0; k < model_n_states && !known; k++) {
+            known = model_state_index[k] == index;
+        }
+        if (!known) {
+            instance_log(inst, fmi2Error, "logStatusError",
+                         "fmi2GetDirectionalDerivative: value reference %u is not a state or an input", vKnown[i]);
+            return fmi2Error;
+        }
+        d[index] = dvKnown[i];
+    }
+    if (model_directional(&inst->model, d) != 0) {
+        instance_log(inst, fmi2Error, "logStatusError", "fmi2GetDirectionalDerivative: singular algebraic loop");
+        return fmi2Error;
+    }
+    for (size_t j = 0; j < nUnknown; j++) {
+        size_t index = index_of(TYPE_REAL, vUnknown[j]);
+        if (index == model_n_variables) {
+            instance_log(inst, fmi2Error, "logStatusError", "fmi2GetDirectionalDerivative: unknown value reference %u",
+                         vUnknown[j]);
+            return fmi2Error;
+        }
+        dvUnknown[j] = d[index];
+    }
+    return fmi2OK;
 }
 
 /* ---------------------------------------------------------------- Model Exchange */

@@ -32,6 +32,7 @@ typedef struct {
     double start_time;       /* [s] */
     double *indicators;      /* model_n_relations event indicators */
     double *states;          /* model_n_states scratch values */
+    double *tangent;         /* model_n_variables: directional derivatives, one per variable */
     double *sample_start;    /* model_n_samples clocks: start time [s] */
     double *sample_interval; /* interval [s] */
     double *sample_count;    /* index k of each clock's next tick start + k*interval */

@@ -108,6 +108,11 @@ static inline double model_indicator(const ModelData *m, size_t i, double lhs, d
     return (lhs - rhs) + towards_true * (m->relation[i] ? band : -band);
 }
 
+/* Directional derivatives at the current point (model_evaluate done): d[] holds a tangent per
+ * variable, seeded at states and inputs (zero elsewhere); on return the tangents of every unknown.
+ * 0 on success. */
+int model_directional(ModelData *m, double *d);
+
 /* Newton's method for an algebraic loop of n unknowns r[index[k]]. residual writes n values,
  * jacobian n*n values row-major (d residual_i / d unknown_j). Returns 0 on convergence. */
 typedef void (*LoopFunction)(ModelData *m, double *out);
