@@ -180,43 +180,48 @@ def _reinit(class_name: str, body: dict[str, Any], variables: dict, assigned: se
     if not isinstance(target, sympy.Symbol) or variables[str(target)].kind == "parameter":
         raise BuildError(translator.where, f"reinit of '{body['state']}', which is not a scalar state",
                          "reinit a scalar variable that appears under der()")
-    translator.in_when = True
-    try:
-        value = as_number(translator.expression(body["value"], events=False))
-    finally:
-        translator.in_when = False
-    read_now = sorted(str(s) for s in value.free_symbols if str(s) in assigned)
-    if read_now:
-        raise BuildError(translator.where, f"reinit({target}, ...) reads {', '.join(read_now)}, which when-equations "
-                         "assign, at the event", f"read it as pre({read_now[0]}) (the value before the event)")
+    value = _event_value(body["value"], f"reinit({target}, ...)", assigned, translator)
     return Reinit(state=target, expression=value, origin=translator.where)
 
 
-def _event_assignments(class_name: str, equation: dict[str, Any], variables: dict, assigned: set[str],
-                       translator: Translator, origin_of: OriginFunction) -> list[DiscreteUpdate]:
-    """v = expression in a state-event when: values at the event, pre() of when-assigned variables."""
+def _assignment(class_name: str, equation: dict[str, Any], translator: Translator, origin_of: OriginFunction,
+                remedy: str) -> tuple[dict[str, Any], str]:
+    """(body, position) of an assignment v = expression in a when-body; BuildError for anything else."""
     (kind, body), = equation.items()
     where = origin_of(body.get("span") if isinstance(body, dict) else None, "when-equation")
     translator.where = f"{class_name}, when-equation {where}"
     if kind != "Assign":
         raise BuildError(translator.where, f"{kind} in a when-equation is not supported by the embedded back end",
-                         "write assignments v = expression and reinit(x, expression), or build with COMPILER=omc")
+                         remedy)
+    return body, where
+
+
+def _event_value(node: dict[str, Any], what: str, assigned: set[str], translator: Translator) -> sympy.Expr:
+    """The right-hand side of a when-body on events: pre() allowed, no when-assigned variable read as it is."""
+    translator.in_when = True
+    try:
+        value = as_number(translator.expression(node, events=False))
+    finally:
+        translator.in_when = False
+    if isinstance(value, Matrix):
+        raise BuildError(translator.where, f"{what} has an array value", "assign scalars in when-equations on events")
+    read_now = sorted(str(s) for s in value.free_symbols if str(s) in assigned)
+    if read_now:
+        raise BuildError(translator.where, f"{what} reads {', '.join(read_now)}, which when-equations assign, at the "
+                         "event", f"read it as pre({read_now[0]}) (the value before the event)")
+    return value
+
+
+def _event_assignments(class_name: str, equation: dict[str, Any], variables: dict, assigned: set[str],
+                       translator: Translator, origin_of: OriginFunction) -> list[DiscreteUpdate]:
+    """v = expression in a state-event when: values at the event, pre() of when-assigned variables."""
+    body, where = _assignment(class_name, equation, translator, origin_of,
+                              "write assignments v = expression and reinit(x, expression), or build with COMPILER=omc")
     target = translator.symbols.get(body["target"])
     if not isinstance(target, sympy.Symbol):
         raise BuildError(translator.where, f"when-equation assigns '{body['target']}', which is not a declared scalar",
                          "assign scalar discrete variables in when-equations")
-    translator.in_when = True
-    try:
-        value = as_number(translator.expression(body["value"], events=False))
-    finally:
-        translator.in_when = False
-    if isinstance(value, Matrix):
-        raise BuildError(translator.where, "an array value in a when-equation on events", "assign scalars")
-    read_now = sorted(str(s) for s in value.free_symbols if str(s) in assigned)
-    if read_now:
-        raise BuildError(translator.where, f"the update of '{target}' reads {', '.join(read_now)}, which "
-                         "when-equations assign, at the event", f"read it as pre({read_now[0]}) (the value before "
-                         "the event)")
+    value = _event_value(body["value"], f"the update of '{target}'", assigned, translator)
     if variables[str(target)].kind in ("parameter", "input"):
         raise BuildError(translator.where, f"when-equation assigns {variables[str(target)].kind} '{target}'",
                          "assign a discrete variable")
@@ -226,12 +231,8 @@ def _event_assignments(class_name: str, equation: dict[str, Any], variables: dic
 def _assignments(class_name: str, equation: dict[str, Any], sample: int, variables: dict,
                  parameters: set[sympy.Symbol], translator: Translator,
                  origin_of: OriginFunction) -> list[DiscreteUpdate]:
-    (kind, body), = equation.items()
-    where = origin_of(body.get("span") if isinstance(body, dict) else None, "when-equation")
-    translator.where = f"{class_name}, when-equation {where}"
-    if kind != "Assign":
-        raise BuildError(translator.where, f"{kind} in a when-equation is not supported by the embedded back end",
-                         "write assignments v = expression in when sample(...), or build with COMPILER=omc")
+    body, where = _assignment(class_name, equation, translator, origin_of,
+                              "write assignments v = expression in when sample(...), or build with COMPILER=omc")
     target_name = body["target"]
     target = translator.symbols.get(target_name)
     if target is None:
