@@ -10,18 +10,27 @@ E_usage and I_m, omega_m or P_cyl).
 Per-step cost: the FMI functions are called through ctypes with value-reference and value
 arrays built once, so a communication step costs one fmi2SetReal, one fmi2DoStep and one
 fmi2GetReal call (tests/test_fmu_plant.py measures it).
+
+Safety: the FMU is checked before it is loaded (intact archive, the actuator's model, the GUID of
+its build: ``fmu_archive.check_fmu``), unpacked into a private temporary directory that ``close``
+removes; ``close`` is idempotent and any use after it raises ``RuntimeError`` (FMPy unloads the
+library on fmi2FreeInstance, so a second call would jump into unmapped code). Each plant's calls
+hold its own lock, so a plant shared between threads is never entered twice at once; a plant per
+thread runs in parallel, each on its own copy of the library.
 """
 
 from __future__ import annotations
 
 import ctypes
+import threading
+import weakref
 from pathlib import Path
 from typing import Mapping
 
-from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2True, fmi2ValueReference
 
+from .fmu_archive import Unpacked, actuator_model, check_fmu
 from .parameters import check_values
 from .reference import equations
 from .stiff import IntegrationError
@@ -41,17 +50,38 @@ def fmu_path(name: str, directory: Path = FMU_DIRECTORY) -> Path:
 
 
 class FMUSlave:
-    """One Co-Simulation instance of an FMU with ctypes fast paths for fixed lists of variables."""
+    """One Co-Simulation instance of an FMU with ctypes fast paths for fixed lists of variables.
 
-    def __init__(self, fmu: Path, instance_name: str):
+    ``model_name``: the modelName the FMU must have (FMUFileError naming the file otherwise)."""
+
+    def __init__(self, fmu: Path, instance_name: str, model_name: str | None = None):
         self.path = Path(fmu)
-        self.description = read_model_description(str(self.path))
+        self.description = check_fmu(self.path, model_name)
         self.references = {v.name: v.valueReference for v in self.description.modelVariables}
-        self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=extract(str(self.path)),
-                               modelIdentifier=self.description.coSimulation.modelIdentifier,
-                               instanceName=instance_name)
-        self.slave.instantiate()
+        self.lock = threading.RLock()
+        self._unpacked = Unpacked(self.path)
+        self._finalizer = weakref.finalize(self, self._unpacked.remove)
+        try:
+            slave = FMU2Slave(guid=self.description.guid, unzipDirectory=self._unpacked.directory,
+                              modelIdentifier=self.description.coSimulation.modelIdentifier,
+                              instanceName=instance_name)
+            slave.instantiate()
+        except BaseException:
+            self._finalizer()
+            raise
+        self._slave: FMU2Slave | None = slave
         self.initialized = False
+
+    @property
+    def slave(self) -> FMU2Slave:
+        """The FMPy instance; RuntimeError once closed."""
+        if self._slave is None:
+            raise RuntimeError(f"the {self.path.name} instance is closed: create a new one")
+        return self._slave
+
+    @property
+    def closed(self) -> bool:
+        return self._slave is None
 
     def vector(self, names: list[str]) -> tuple[ctypes.Array, ctypes.Array]:
         """(value references, value buffer) for ``names``; ValueError naming any unknown name."""
@@ -63,35 +93,50 @@ class FMUSlave:
 
     def start(self, parameters: Mapping[str, float], tolerance: float = RELATIVE_TOLERANCE) -> None:
         """Back to t = 0 (fmi2Reset after the first run), set ``parameters``, initialize."""
-        if self.initialized:
-            self.slave.reset()
-        self.slave.setupExperiment(tolerance=tolerance, startTime=0.0)
-        if parameters:
-            references, values = self.vector(list(parameters))
-            values[:] = [float(v) for v in parameters.values()]
-            self.slave.fmi2SetReal(self.slave.component, references, len(references), values)
-        self.slave.enterInitializationMode()
-        self.slave.exitInitializationMode()
-        self.initialized = True
+        with self.lock:
+            slave = self.slave
+            if self.initialized:
+                slave.reset()
+            slave.setupExperiment(tolerance=tolerance, startTime=0.0)
+            if parameters:
+                references, values = self.vector(list(parameters))
+                values[:] = [float(v) for v in parameters.values()]
+                slave.fmi2SetReal(slave.component, references, len(references), values)
+            slave.enterInitializationMode()
+            slave.exitInitializationMode()
+            self.initialized = True
 
     def set(self, references: ctypes.Array, values: ctypes.Array) -> None:
         """fmi2SetReal of prepared arrays (FMPy raises FMICallException on an error status)."""
-        self.slave.fmi2SetReal(self.slave.component, references, len(references), values)
+        with self.lock:
+            slave = self.slave
+            slave.fmi2SetReal(slave.component, references, len(references), values)
 
     def get(self, references: ctypes.Array, values: ctypes.Array) -> None:
         """fmi2GetReal into the prepared buffer ``values``."""
-        self.slave.fmi2GetReal(self.slave.component, references, len(references), values)
+        with self.lock:
+            slave = self.slave
+            slave.fmi2GetReal(slave.component, references, len(references), values)
 
     def step(self, t: float, h: float) -> None:
         """fmi2DoStep from t [s] by h [s]."""
-        self.slave.fmi2DoStep(self.slave.component, t, h, fmi2True)
+        with self.lock:
+            slave = self.slave
+            slave.fmi2DoStep(slave.component, t, h, fmi2True)
 
     def close(self) -> None:
-        """Free the instance (the object is unusable afterwards)."""
-        if self.initialized:
-            self.slave.terminate()
-        self.slave.freeInstance()
-        self.initialized = False
+        """Free the instance, unload the library and remove the unpacked files; again: nothing."""
+        with self.lock:
+            slave, self._slave = self._slave, None
+            if slave is None:
+                return
+            try:
+                if self.initialized:
+                    slave.terminate()
+            finally:
+                self.initialized = False
+                slave.freeInstance()
+                self._finalizer()
 
 
 class FMUPlant:
@@ -100,7 +145,7 @@ class FMUPlant:
     def __init__(self, actuator: str, fmu: Path | None = None, tolerance: float = RELATIVE_TOLERANCE):
         self.actuator = actuator
         model = equations(actuator)
-        self.fmu = FMUSlave(fmu or fmu_path(actuator), f"{actuator}_plant")
+        self.fmu = FMUSlave(fmu or fmu_path(actuator), f"{actuator}_plant", actuator_model(actuator))
         self.tolerance = tolerance
         self.input_names = [name for name, _ in model.inputs]
         self.output_names = [name for name, _ in model.outputs]
@@ -143,5 +188,11 @@ class FMUPlant:
         return dict(zip(self.output_names, values))
 
     def close(self) -> None:
-        """Free the FMU instance."""
+        """Free the FMU instance and remove its files (idempotent; the plant is unusable afterwards)."""
         self.fmu.close()
+
+    def __enter__(self) -> "FMUPlant":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

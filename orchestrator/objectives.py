@@ -19,8 +19,10 @@ is smaller), so the initial set costs the sum of the weights of its nonzero term
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Mapping
 
 import control as ct
@@ -29,6 +31,7 @@ import scipy.linalg
 
 from . import fastloop
 from .control import plants
+from .fmu_plant import FMU_DIRECTORY
 from .control.cascade import design
 from .metrics import metrics
 from .parameters import check_values, parameter_set
@@ -154,3 +157,30 @@ def objective(kind: str, actuator: str, weights: TFWeights | NonlinearWeights | 
         raise ValueError(f"{actuator}: the initial set's {kind} term(s) {zero} are zero; "
                          "they cannot normalize the cost")
     return Objective(kind, actuator, dataclasses.asdict(weights), normalization)
+
+
+PACKAGE_DIR = Path(__file__).resolve().parent
+NOT_SCORING = ("fmubuild", "bench.py", "memory.py", "report.py", "pareto.py", "figures.py", "results.py",
+               "ssp.py", "__main__.py", "examples.py", "modelica.py", "paper.py", "bounds.py")
+"""Parts of the package that never score a point (the FMUs the back end builds are hashed themselves)."""
+
+
+def fingerprint(kind: str, actuator: str, fmu_directory: Path = FMU_DIRECTORY) -> str:
+    """SHA-256 (first 16 hex digits) of what scores a point of ``kind``: the package's Python and C
+    sources but those in NOT_SCORING, and for 'nonlinear' the actuator's FMU (run by the fast loop)."""
+    hasher = hashlib.sha256()
+    sources = sorted(p for p in PACKAGE_DIR.rglob("*") if p.suffix in (".py", ".c", ".h") and p.is_file()
+                     and p.relative_to(PACKAGE_DIR).parts[0] not in NOT_SCORING)
+    for path in sources:
+        hasher.update(str(path.relative_to(PACKAGE_DIR)).encode() + b"\0" + path.read_bytes())
+    if kind == "nonlinear":
+        hasher.update(b"FMU\0" + (Path(fmu_directory) / f"{actuator}.fmu").read_bytes())
+    return hasher.hexdigest()[:16]
+
+
+def identity(objective: Objective) -> dict:
+    """What a search log's header records of ``objective``: kind, actuator, weights, normalization
+    and the fingerprint of the code and FMU that compute it."""
+    return {"objective": objective.kind, "actuator": objective.actuator, "weights": dict(objective.weights),
+            "normalization": dict(objective.normalization),
+            "fingerprint": fingerprint(objective.kind, objective.actuator)}

@@ -14,8 +14,12 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from . import ACTUATORS
-from .objectives import NonlinearWeights, TFWeights, objective
+from .objectives import NonlinearWeights, TFWeights, identity, objective
+from .fmu_archive import actuator_model, check_fmu
+from .fmu_plant import fmu_path
+from .optimization.log import folder_lock
 from .optimization.parallel import backend_in_use
+from .outputs import check_output_directory
 from .optimization.search import Problem, SearchResult, SearchSettings, optimize
 from .optimization.space import ParameterSpace
 from .parameters import check_values, parameter_set, parameters
@@ -74,19 +78,23 @@ def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, wo
     with backend_in_use(backend, workers, scheduler) as backend:
         space = search_space(actuator)
         initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
-        tf_problem = Problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
+        tf_problem = _problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
         tf = optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
                       backend=backend, progress=progress)
-        nl_problem = Problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
+        nl_problem = _problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
         nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
                              start=tf.params, backend=backend, progress=progress)
         sweep = []
         for share in PARETO_ENERGY_SHARES:
             weights = NonlinearWeights(energy=share, max_power=0.0, settling_time=1.0 - share, overshoot=0.0)
-            problem = Problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
+            problem = _problem(f"{actuator}/pareto_{share:g}", space, objective("nonlinear", actuator, weights))
             sweep.append(optimize(problem, pareto_log(log_dir, actuator, share), budget.pareto, start=nonlinear.params,
                                   backend=backend, progress=progress))
     return ActuatorOptimum(actuator, tf, nonlinear, sweep)
+
+
+def _problem(name: str, space: ParameterSpace, cost) -> Problem:
+    return Problem(name, space, cost, identity(cost))
 
 
 def pareto_log(log_dir: Path, actuator: str, share: float) -> Path:
@@ -105,18 +113,22 @@ def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, w
     from .report import write_report
 
     out_dir = Path(out_dir)
+    check_output_directory(out_dir)
+    for actuator in actuators:      # a damaged or foreign FMU is refused now, not after a search
+        check_fmu(fmu_path(actuator), actuator_model(actuator))
     budget = QUICK if quick else FULL
     if seed is not None:
         budget = Budget(*(SearchSettings(**{**asdict(s), "seed": seed})
                           for s in (budget.tf, budget.nonlinear, budget.pareto)))
     log_dir = out_dir / ("optimization_quick" if quick else "optimization")
-    log_dir.mkdir(parents=True, exist_ok=True)
-    start = time.perf_counter()
-    with backend_in_use(None, workers, scheduler) as backend:  # one pool for every search: workers start once
-        optima = [optimize_actuator(a, log_dir, budget, progress=progress, backend=backend) for a in actuators]
-    search_s = time.perf_counter() - start
-    summary = write_report(out_dir, optima, log_dir, workers=workers)
-    summary.update(search_wall_s=search_s, total_wall_s=time.perf_counter() - start, quick=quick,
-                   workers=workers, budget=asdict(budget))
-    (log_dir / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
+    with folder_lock(out_dir):
+        log_dir.mkdir(parents=True, exist_ok=True)
+        start = time.perf_counter()
+        with backend_in_use(None, workers, scheduler) as backend:  # one pool for every search: workers start once
+            optima = [optimize_actuator(a, log_dir, budget, progress=progress, backend=backend) for a in actuators]
+        search_s = time.perf_counter() - start
+        summary = write_report(out_dir, optima, log_dir, workers=workers)
+        summary.update(search_wall_s=search_s, total_wall_s=time.perf_counter() - start, quick=quick,
+                       workers=workers, budget=asdict(budget))
+        (log_dir / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
     return summary

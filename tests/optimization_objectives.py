@@ -47,3 +47,23 @@ def bowl_that_warns(params):
     with np.errstate(divide="warn"):
         np.log(np.zeros(1))
     return shifted_bowl(params)
+
+
+def bowl_whose_machinery_fails_once_per_process(params):
+    """The bowl, but each worker process's first evaluation fails as an FMU call refused
+    (a machinery failure: must be retried, never logged as the point's score)."""
+    from fmpy.fmi1 import FMICallException
+
+    global _FAILED_ONCE
+    if not _FAILED_ONCE:
+        _FAILED_ONCE = True
+        raise FMICallException("fmi2DoStep", 3)
+    return shifted_bowl(params)
+
+
+_FAILED_ONCE = False
+
+
+def bowl_whose_machinery_always_fails(params):
+    """Every evaluation fails as the machinery's (an OSError): the search must stop, storing no score."""
+    raise OSError("simulated lost file")

@@ -39,10 +39,11 @@ def test_search_finds_the_minimum_and_logs_every_evaluation(tmp_path):
     result = optimize(bowl(), tmp_path / "log.jsonl", SETTINGS, progress=False)
     assert result.params["x"] == pytest.approx(0.3, abs=2e-3)
     assert result.params["y"] == pytest.approx(2e-3, rel=2e-2)
-    lines = (tmp_path / "log.jsonl").read_text().splitlines()
+    header, *lines = (tmp_path / "log.jsonl").read_text().splitlines()
+    assert json.loads(header)["header"]["settings"]["seed"] == SETTINGS.seed
     assert len(lines) == result.new_evaluations == result.evaluations
     record = json.loads(lines[0])
-    assert {"params", "terms", "metrics", "status", "wall_s", "cost"} <= set(record)
+    assert {"params", "terms", "metrics", "status", "wall_s", "cost", "checksum"} <= set(record)
 
 
 def test_same_seed_same_result_with_one_two_workers_and_dask(tmp_path):
@@ -77,18 +78,18 @@ def test_resume_after_a_kill_gives_the_same_result_without_rerunning(tmp_path):
     resumed = optimize(bowl(), log, SETTINGS, progress=False)
     assert resumed.params == reference.params and resumed.cost == reference.cost
     assert resumed.new_evaluations == reference.evaluations - done_before
-    keys = [json.loads(line)["key"] for line in log.read_text().splitlines()]
+    keys = [json.loads(line)["key"] for line in log.read_text().splitlines()[1:]]
     assert len(keys) == len(set(keys)), "an evaluation already logged was run again"
 
 
 def test_torn_last_line_is_skipped(tmp_path):
     log = tmp_path / "log.jsonl"
     optimize(bowl(), log, SearchSettings(seed=1, maxiter=1, popsize=3, polish_evaluations=0), progress=False)
-    n = len(log.read_text().splitlines())
+    n = len(log.read_text().splitlines())       # the header and n - 1 records
     with log.open("a") as f:
         f.write('{"problem": "bowl", "key": "abc", "u": [0.1')
     reread = EvaluationLog(log)
-    assert len(reread) == n and reread.torn_lines == 1
+    assert len(reread) == n - 1 and reread.torn_lines == 1
     assert len(log.read_text().splitlines()) == n, "the torn line is dropped from the file"
 
 
@@ -103,13 +104,16 @@ def test_failed_evaluations_are_logged_with_reasons_and_the_run_goes_on(tmp_path
     assert result.params["x"] == pytest.approx(0.3, abs=5e-3)
 
 
-def test_a_worker_that_dies_is_replaced_retried_once_then_logged(tmp_path):
+def test_a_worker_that_dies_is_replaced_retried_alone_then_logged(tmp_path):
+    """A point that kills a fresh worker of its own on every attempt has failed (its design crashes)."""
+    from orchestrator.optimization.parallel import MACHINERY_ATTEMPTS
+
     settings = SearchSettings(seed=3, maxiter=2, popsize=6, polish_evaluations=0)
     result = optimize(bowl(objectives.bowl_that_kills_its_worker), tmp_path / "log.jsonl", settings,
                       workers=2, progress=False)
     records = list(EvaluationLog(tmp_path / "log.jsonl"))
     died = [r for r in records if "died" in r.reason]
-    assert died and all(r.params["x"] < 0.05 and r.attempts == 2 for r in died)
+    assert died and all(r.params["x"] < 0.05 and r.attempts == MACHINERY_ATTEMPTS for r in died)
     assert all(r.ok for r in records if r.params["x"] >= 0.05)
     assert result.evaluations == len(records)
 

@@ -42,7 +42,7 @@ def test_quick_run_writes_every_table_figure_and_the_report(first_run):
     assert ((t1["ours_nl"] >= t1["lower"] * (1 - 1e-12)) & (t1["ours_nl"] <= t1["upper"] * (1 + 1e-12))).all()
     logs = list((out / "optimization_quick").glob("*.jsonl"))
     assert len(logs) == 5 * len(ACTUATORS), "tf, nonlinear and three Pareto-sweep searches per actuator"
-    record = json.loads(logs[0].read_text().splitlines()[0])
+    record = json.loads(logs[0].read_text().splitlines()[1])
     assert {"params", "terms", "metrics", "status", "wall_s"} <= set(record)
 
 
@@ -91,5 +91,5 @@ def test_a_resumed_run_reruns_nothing_and_ends_the_same(first_run, tmp_path):
     new = {s["problem"]: s["new"] for s in resumed["searches"]}
     assert new.pop("EMB/nonlinear") == len(lines) - len(lines) // 2
     assert set(new.values()) == {0}, new
-    keys = [json.loads(line)["key"] for line in log.read_text().splitlines()]
+    keys = [json.loads(line)["key"] for line in log.read_text().splitlines()[1:]]
     assert len(keys) == len(set(keys))

@@ -102,6 +102,8 @@ class KernelPlant:
         """Run ``problem`` recording into ``rows`` (C-contiguous float64, (n_steps + 1) x columns)."""
         if not (rows.flags.c_contiguous and rows.dtype == np.float64 and rows.shape[0] == problem.n_steps + 1):
             raise ValueError("rows must be a C-contiguous float64 array with n_steps + 1 rows")
+        if not self.handle:
+            raise RuntimeError(f"the fast closed loop's instance of {self.fmu.archive.name} is closed")
         outcome = Outcome()
         _library().bbw_run(self.handle, ctypes.byref(problem), rows.ctypes.data_as(POINTER(c_double)),
                            rows.shape[1], ctypes.byref(outcome))

@@ -29,7 +29,12 @@ from ..scenarios import Scenario
 from ..stiff import MAX_ITERATIONS, TOLERANCE
 from . import kernel
 from ..fmu_plant import FMU_DIRECTORY
+from ..optimization.parallel import MachineryFailure
 from .plant import plant_fmu
+
+MISUSE = ("must not be called in the current state", "cannot be set in the current state",
+          "unknown value reference", "null array")
+"""What the FMU runtime says when it was called wrongly (a machinery failure, not the design's)."""
 
 _PLANTS: dict[tuple[str, Path], tuple[tuple[int, int], kernel.KernelPlant]] = {}
 """One kernel instance per (actuator, FMU file) and process, reused by every run, with the file's
@@ -75,7 +80,10 @@ def simulate(actuator: str, params: Mapping[str, float], scenario: Scenario, *, 
     outcome = plant.run(problem, rows)
     kernel_s = time.perf_counter() - start
     if outcome.status != kernel.OK:
-        raise _failure(actuator, outcome, problem.h)
+        failure = _failure(actuator, outcome, problem.h)
+        if isinstance(failure, MachineryFailure):
+            _drop(plant)        # an instance in a state it should not be in is not reused
+        raise failure
     work = KernelWork(kernel_s, outcome.rhs_evaluations, outcome.jacobian_evaluations, outcome.state_events)
     return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns, copy=False)), work
 
@@ -182,5 +190,7 @@ def _failure(actuator: str, outcome: kernel.Outcome, h: float) -> Exception:
     if outcome.status == kernel.INTEGRATION_FAILED:
         return ClosedLoopFailure(f"{actuator} plant integration failed at t = {t:.4f} s: {message}")
     if outcome.status == kernel.FMU_ERROR:
+        if any(sign in message for sign in MISUSE):
+            return MachineryFailure(f"{actuator} plant FMU instance misused at t = {t:.4f} s: {message}")
         return ClosedLoopFailure(f"{actuator} plant FMU failed at t = {t:.4f} s: {message}")
     return ValueError(f"the fast closed loop refused the problem: {message}")

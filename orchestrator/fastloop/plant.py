@@ -16,8 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterator, Mapping
 
-from fmpy import read_model_description
-
+from ..fmu_archive import actuator_model, check_fmu
 from ..reference import equations
 
 
@@ -102,10 +101,8 @@ class PlantFMU:
 
 
 def plant_fmu(actuator: str, archive: Path) -> PlantFMU:
-    """The FMU ``archive`` of ``actuator``, described."""
-    if not archive.is_file():
-        raise FileNotFoundError(f"{archive} does not exist: run `make fmus` to build the FMUs")
-    description = read_model_description(str(archive))
+    """The FMU ``archive`` of ``actuator``, checked (``fmu_archive.check_fmu``) and described."""
+    description = check_fmu(archive, actuator_model(actuator))
     if description.modelExchange is None:
         raise ValueError(f"{archive} has no Model Exchange interface, which the fast closed loop needs: "
                          f"rebuild it with `make fmus`")

@@ -1,10 +1,14 @@
 """Evaluate many points in parallel: in-process, worker processes, or a Dask cluster.
 
 Every back end runs :func:`evaluate_point` on the workers, which never raises: a failing
-evaluation (exception, NaN cost) comes back as a failed result with its reason. Only a worker
-that dies outright (segfault, killed) is handled here: the process back end replaces the pool
-and retries the evaluation once on its own, the Dask back end lets the scheduler retry it once;
-after that it is logged as failed and the run goes on.
+evaluation comes back as a result with its reason, of one of two kinds. A failure of the design
+(an exception of the objective such as a divergence or a design error, a NaN cost) has status
+'failed' and is the point's answer. A failure of the machinery (``is_machinery_failure``: an FMU
+call refused, a lost file, memory; a worker lost; a scheduler gone) has status 'error': it is
+retried, up to ``MACHINERY_ATTEMPTS`` in all, and never becomes the point's score. A worker process
+that dies outright takes every evaluation in flight with it: the pool is replaced and each of them
+is retried alone in a fresh worker; a point that kills a fresh worker of its own each time is a
+failure of that point ('failed'). Dask tasks whose worker or scheduler fails are resubmitted.
 
 One evaluation uses one core. numpy and scipy load OpenBLAS, which by default starts a thread per
 core; the controller design's small matrix products then keep both cores of this machine busy
@@ -54,9 +58,28 @@ def _warning_text(caught: warnings.WarningMessage) -> str:
     return f"{caught.category.__name__}: {caught.message} (at {Path(caught.filename).name}:{caught.lineno})"
 
 
+MACHINERY_ATTEMPTS = 3
+"""Attempts at a point whose evaluation the machinery failed, before the run stops for it."""
+
+
+class MachineryFailure(RuntimeError):
+    """The machinery, not the design, failed an evaluation (an FMU instance in a bad state, a
+    worker or scheduler lost): retried, never a point's score."""
+
+
+def is_machinery_failure(err: BaseException) -> bool:
+    """True for an exception that says nothing about the design evaluated: the machinery's own
+    (MachineryFailure, a refused FMI call, OSError, MemoryError, a missing or damaged FMU)."""
+    from fmpy.fmi1 import FMICallException
+
+    from ..fmu_archive import FMUFileError
+
+    return isinstance(err, (MachineryFailure, FMICallException, OSError, MemoryError, FMUFileError))
+
+
 def evaluate_point(objective: Objective, params: Mapping[str, float]) -> PointResult:
-    """Run the objective once, turning every failure into a result with a reason, and every
-    warning into a line of the result."""
+    """Run the objective once, turning every failure into a result with a reason (status 'failed'
+    for the design's, 'error' for the machinery's), and every warning into a line of the result."""
     start = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -72,7 +95,8 @@ def evaluate_point(objective: Objective, params: Mapping[str, float]) -> PointRe
             tail = traceback.extract_tb(err.__traceback__)[-1:]
             if tail:
                 reason += f" (at {tail[0].filename.rsplit('/', 1)[-1]}:{tail[0].lineno})"
-            result = PointResult(math.nan, "failed", reason, {}, {}, time.perf_counter() - start)
+            status = "error" if is_machinery_failure(err) else "failed"
+            result = PointResult(math.nan, status, reason, {}, {}, time.perf_counter() - start)
     result.warnings = list(dict.fromkeys(_warning_text(w) for w in caught))
     return result
 
@@ -128,7 +152,12 @@ class SerialBackend:
     def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
         with threadpool_limits(limits=self.threads_per_worker):
             for tag, params in jobs:
-                yield tag, evaluate_point(objective, params)
+                for attempt in range(1, MACHINERY_ATTEMPTS + 1):
+                    result = evaluate_point(objective, params)
+                    if result.status != "error":
+                        break
+                result.attempts = attempt
+                yield tag, result
 
     def close(self) -> None:
         pass
@@ -161,34 +190,49 @@ class ProcessBackend:
         pending = {}
         orphans = []
         for tag, params in jobs:
-            pending[self._get_pool().submit(evaluate_point, objective, params)] = (tag, params)
+            pending[self._get_pool().submit(evaluate_point, objective, params)] = (tag, params, 1)
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             broken = False
             for future in done:
-                tag, params = pending.pop(future)
+                tag, params, attempt = pending.pop(future)
                 try:
-                    yield tag, future.result()
+                    result = future.result()
                 except BrokenProcessPool:
                     broken = True
                     orphans.append((tag, params))
+                    continue
+                if result.status == "error" and attempt < MACHINERY_ATTEMPTS:
+                    if broken:
+                        orphans.append((tag, params))
+                    else:
+                        pending[self._get_pool().submit(evaluate_point, objective, params)] = (tag, params,
+                                                                                               attempt + 1)
+                    continue
+                result.attempts = attempt
+                yield tag, result
             if broken:
                 # Every evaluation in flight is lost with the pool; which one killed it is unknown.
-                orphans += list(pending.values())
+                orphans += [(tag, params) for tag, params, _ in pending.values()]
                 pending.clear()
                 self._reset_pool()
         for tag, params in orphans:
             yield tag, self._retry_alone(objective, params)
 
     def _retry_alone(self, objective: Objective, params: Mapping[str, float]) -> PointResult:
-        """Second attempt in a fresh single-worker pool, so one bad point cannot take others down."""
-        with worker_pool(1, self.threads_per_worker) as pool:
-            try:
-                result = pool.submit(evaluate_point, objective, params).result()
-            except BrokenProcessPool:
-                return _died("worker process died twice while evaluating this point", attempts=2)
-        result.attempts = 2
-        return result
+        """Later attempts in a fresh single-worker pool each, so one bad point cannot take others
+        down; a point that kills its own fresh worker every time has failed (its design crashes)."""
+        for attempt in range(2, MACHINERY_ATTEMPTS + 1):
+            with worker_pool(1, self.threads_per_worker) as pool:
+                try:
+                    result = pool.submit(evaluate_point, objective, params).result()
+                except BrokenProcessPool:
+                    continue
+            if result.status != "error" or attempt == MACHINERY_ATTEMPTS:
+                result.attempts = attempt
+                return result
+        return _died(f"the worker process evaluating this point alone died on each of {MACHINERY_ATTEMPTS - 1} "
+                     f"attempts", attempts=MACHINERY_ATTEMPTS)
 
     def close(self) -> None:
         self._reset_pool()
@@ -214,17 +258,25 @@ class DaskBackend:
         from distributed import as_completed
 
         futures = {}
+        submit = lambda params: self._client.submit(  # noqa: E731 - pure=False: two identical points
+            evaluate_point_on_dask, objective, dict(params), pure=False)  # are still two evaluations
         for tag, params in jobs:
-            # pure=False: two identical points are still two evaluations; retries=1: a worker
-            # that dies mid-evaluation gets its task re-run once elsewhere.
-            future = self._client.submit(evaluate_point_on_dask, objective, dict(params), pure=False, retries=1)
-            futures[future] = tag
-        for future in as_completed(futures):
-            tag = futures[future]
+            futures[submit(params)] = (tag, params, 1)
+        completed = as_completed(futures)
+        for future in completed:
+            tag, params, attempt = futures.pop(future)
             try:
-                yield tag, future.result()
-            except Exception as err:  # noqa: BLE001 - KilledWorker and scheduler errors
-                yield tag, _died(f"Dask could not evaluate this point: {type(err).__name__}: {err}", 2)
+                result = future.result()
+            except Exception as err:  # noqa: BLE001 - KilledWorker, lost scheduler: the machinery's
+                result = PointResult(math.nan, "error", f"Dask could not evaluate this point: "
+                                     f"{type(err).__name__}: {err}", {}, {}, 0.0)
+            if result.status == "error" and attempt < MACHINERY_ATTEMPTS:
+                retry = submit(params)
+                futures[retry] = (tag, params, attempt + 1)
+                completed.add(retry)
+                continue
+            result.attempts = attempt
+            yield tag, result
 
     def close(self) -> None:
         self._client.close()

@@ -18,18 +18,23 @@ import numpy as np
 from scipy.optimize import differential_evolution, minimize
 from tqdm.auto import tqdm
 
-from .log import INFEASIBLE_COST, Evaluation, EvaluationLog, point_key
-from .parallel import Objective, backend_in_use
+from .log import INFEASIBLE_COST, Evaluation, EvaluationLog, folder_lock, point_key
+from .parallel import MACHINERY_ATTEMPTS, MachineryFailure, Objective, backend_in_use
 from .space import ParameterSpace
 
 
 @dataclass(frozen=True)
 class Problem:
-    """What to minimize: ``objective(params)`` over ``space``; ``name`` identifies it in the log."""
+    """What to minimize: ``objective(params)`` over ``space``; ``name`` identifies it in the log.
+
+    ``identity``: what else decides a point's score (objective, weights, a fingerprint of the code
+    and FMUs), JSON-serializable; it goes into the log's header, so a log is resumed only by the
+    same problem."""
 
     name: str
     space: ParameterSpace
     objective: Objective
+    identity: Mapping = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -79,6 +84,7 @@ class Evaluator:
                 seen.add(key)
                 jobs.append((key, self.problem.space.to_physical(u)))
         by_key = {key: u for key, u in zip(keys, points)}
+        machinery = []
         for key, result in self.backend.run(self.problem.objective, jobs):
             u = by_key[key]
             record = Evaluation(
@@ -89,8 +95,16 @@ class Evaluator:
                 metrics=result.metrics, wall_s=result.wall_s, attempts=result.attempts,
                 warnings=result.warnings)
             self.log.append(record)
+            if record.status == "error":
+                machinery.append(record.reason)
+                continue
             self.new += 1
             self._tick(record)
+        if machinery:
+            raise MachineryFailure(
+                f"{self.problem.name}: the machinery failed {len(machinery)} evaluation(s), {MACHINERY_ATTEMPTS} "
+                f"attempts each (e.g. {machinery[0]}); nothing was stored as their score and every finished "
+                f"evaluation is logged in {self.log.path}: run again to resume")
         out = []
         for key in keys:
             record = self.log.get(key)
@@ -127,7 +141,22 @@ def optimize(problem: Problem, log_path: Path | str, settings: SearchSettings = 
     settings give the same result whatever the back end.
     """
     began = time.perf_counter()
-    log = EvaluationLog(log_path)
+    log_path = Path(log_path)
+    with folder_lock(log_path.parent, f".{log_path.name}.lock"):
+        return _optimize(problem, log_path, settings, start, workers, scheduler, backend, progress, began)
+
+
+def log_header(problem: Problem, settings: SearchSettings, start: Mapping[str, float] | None) -> dict:
+    """What a search's log must say it holds to be resumed by this search."""
+    space = problem.space
+    return {"problem": problem.name, "settings": asdict(settings),
+            "space": {"names": list(space.names), "lower": list(space.lower), "upper": list(space.upper)},
+            "start": None if start is None else {n: float(start[n]) for n in space.names},
+            **{k: v for k, v in problem.identity.items() if k not in ("problem", "settings", "space", "start")}}
+
+
+def _optimize(problem, log_path, settings, start, workers, scheduler, backend, progress, began) -> SearchResult:
+    log = EvaluationLog(log_path, log_header(problem, settings, start))
     d = problem.space.dimension
     total = settings.popsize * d * (settings.maxiter + 1) + settings.polish_evaluations
     bar = tqdm(total=total, desc=problem.name, unit="eval", disable=not progress, leave=False)

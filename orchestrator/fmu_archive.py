@@ -1,0 +1,99 @@
+"""An FMU file checked before use, and unpacked only for as long as an instance needs it.
+
+``check_fmu`` refuses, before any long work, an FMU that is missing, damaged (not a zip, a member
+whose CRC fails, no readable modelDescription.xml) or foreign (another model's name, or a GUID
+other than the one ``make fmus`` recorded in ``<fmu dir>/.build/<name>.json``), naming the file and
+saying that ``make fmus`` rebuilds it. ``Unpacked`` is a private temporary copy of the archive's
+contents that ``remove()`` (idempotent) deletes, so an instance leaves nothing behind.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+import zipfile
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.model_description import ModelDescription
+
+ACTUATOR_PACKAGE = "BrakeByWire.Actuators"
+"""Modelica package of the actuator classes: the actuator FMUs' modelName is ACTUATOR_PACKAGE.<actuator>."""
+TEMPORARY_PREFIX = "bbw-fmu-"
+"""Prefix of the temporary directories ``Unpacked`` creates (tests count them)."""
+
+
+class FMUFileError(ValueError):
+    """An FMU file that cannot be used as it is; the message names it and says how to rebuild it."""
+
+
+def _rebuild(path: Path, problem: str) -> FMUFileError:
+    return FMUFileError(f"{path}: {problem}; `make fmus` rebuilds it")
+
+
+def build_stamp_guid(path: Path) -> str | None:
+    """The GUID ``make fmus`` recorded for ``path`` (``<dir>/.build/<stem>.json``), None without a stamp."""
+    try:
+        return json.loads((path.parent / ".build" / f"{path.stem}.json").read_text()).get("guid")
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
+def integrity_problem(path: Path, expected_guid: str | None = None) -> str | None:
+    """Why the archive ``path`` is damaged (None when every member's CRC holds and its
+    modelDescription.xml reads, with ``expected_guid`` when given)."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            bad = archive.testzip()
+    except (OSError, zipfile.BadZipFile, EOFError, ValueError) as err:
+        return f"not a readable zip archive ({type(err).__name__}: {err})"
+    if bad is not None:
+        return f"member {bad} fails its CRC check"
+    try:
+        description = read_model_description(str(path), validate=False)
+    except Exception as err:  # noqa: BLE001 - FMPy raises many kinds for a bad description
+        return f"modelDescription.xml does not read ({type(err).__name__}: {err})"
+    if expected_guid is not None and description.guid != expected_guid:
+        return f"its GUID {description.guid} is not the {expected_guid} of its build"
+    return None
+
+
+def check_fmu(path: Path | str, model_name: str | None = None) -> ModelDescription:
+    """The model description of the intact FMU ``path`` of model ``model_name`` (any when None).
+
+    FileNotFoundError or FMUFileError (a ValueError) naming the file and `make fmus` otherwise."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs")
+    stamp_guid = build_stamp_guid(path)
+    problem = integrity_problem(path, stamp_guid)
+    if problem is not None:
+        raise _rebuild(path, f"the FMU is damaged: {problem}")
+    description = read_model_description(str(path), validate=False)
+    if model_name is not None and description.modelName != model_name:
+        raise _rebuild(path, f"the FMU is of model {description.modelName}, not {model_name}")
+    return description
+
+
+def actuator_model(actuator: str) -> str:
+    """The modelName of ``actuator``'s FMU."""
+    return f"{ACTUATOR_PACKAGE}.{actuator}"
+
+
+class Unpacked:
+    """The contents of an FMU archive in a fresh temporary directory, until ``remove()``."""
+
+    def __init__(self, path: Path | str):
+        self.directory: str | None = tempfile.mkdtemp(prefix=TEMPORARY_PREFIX)
+        try:
+            extract(str(path), unzipdir=self.directory)
+        except BaseException:
+            self.remove()
+            raise
+
+    def remove(self) -> None:
+        """Delete the directory (again: nothing to do)."""
+        if self.directory is not None:
+            shutil.rmtree(self.directory, ignore_errors=True)
+            self.directory = None
