@@ -54,10 +54,11 @@ figures: $(STAMP)
 
 # Both optimizations for the three actuators, Tables 1-3, Figures 8-13 with our sets, the Pareto
 # fronts and results/report.md. QUICK=1: small budgets; WORKERS=N local processes; SCHEDULER=tcp://...
-# a Dask cluster; SEED=N. Interrupted runs resume from results/optimization/*.jsonl.
+# a Dask cluster; SEED=N. Interrupted runs resume from results/optimization/*.jsonl
+# (QUICK=1: results/optimization_quick/*.jsonl). QUICK=0, or QUICK unset, is a full run.
 WORKERS ?= 2
 optimize: fmus
-	$(PY) -m orchestrator optimize --output results --workers $(WORKERS) $(if $(QUICK),--quick) \
+	$(PY) -m orchestrator optimize --output results --workers $(WORKERS) $(if $(filter-out 0,$(QUICK)),--quick) \
 		$(if $(SCHEDULER),--scheduler $(SCHEDULER)) $(if $(SEED),--seed $(SEED))
 
 # The Modelica library's Icon and Diagram layers as SVG (modelica/BrakeByWire/Resources/Images).

@@ -6,23 +6,71 @@ import argparse
 import dataclasses
 import sys
 from pathlib import Path
+from typing import Callable
 
-from . import ACTUATORS
+from . import ACTUATORS, fastloop
 from .closed_loop import ClosedLoopFailure, run
+from .control.youla import DesignError
+from .fmu_plant import FMUPlant
 from .metrics import metrics
+from .optimization.log import FolderInUse
+from .optimization.parallel import MachineryFailure
+from .outputs import check_output_file
 from .parameters import PARAMETER_SETS, check_values, parameter_set
 from .scenarios import SCENARIOS, scenario
 
 
+PLANTS = {
+    "fast": "the compiled closed loop over the plant FMU's Model Exchange interface (fastloop)",
+    "fmu": "the Python master over the plant FMU's Co-Simulation interface (FMUPlant)",
+    "reference": "the Python master over the Python reference equations (ReferencePlant)",
+}
+"""The ways ``simulate`` can run a closed loop; 'fast' is the default (what the optimizer runs)."""
+
+
+class OutputWriteError(OSError):
+    """The run finished but its signals could not be written; ``metrics`` holds its result."""
+
+    def __init__(self, message: str, metrics: dict):
+        super().__init__(message)
+        self.metrics = metrics
+
+
 def simulate(actuator: str, set_name: str = "initial", scenario_name: str = "step",
-             overrides: dict[str, float] | None = None, output: Path | None = None) -> dict:
-    """One closed loop; writes its signals to ``output`` (CSV) when given and returns the metrics."""
+             overrides: dict[str, float] | None = None, output: Path | None = None, plant: str = "fast",
+             show: Callable[[dict], None] | None = None) -> dict:
+    """One closed loop on ``plant`` (a key of PLANTS); writes its signals to ``output`` (CSV) when
+    given and returns the metrics. Every input, the output path included, is checked before the
+    run (ValueError naming what is wrong). ``show`` gets the metrics before the CSV is written; a
+    write that fails raises OutputWriteError, which carries them."""
+    if plant not in PLANTS:
+        raise ValueError(f"unknown plant {plant!r}: choose one of {', '.join(PLANTS)}")
     params = check_values(actuator, {**parameter_set(actuator, set_name), **(overrides or {})})
-    result = run(actuator, params, scenario(scenario_name))
+    run_scenario = scenario(scenario_name)
     if output is not None:
-        output.parent.mkdir(parents=True, exist_ok=True)
-        result.frame.to_csv(output, index=False)
-    return dataclasses.asdict(metrics(result))
+        check_output_file(output)
+    if plant == "fast":
+        result = fastloop.run(actuator, params, run_scenario)
+    elif plant == "fmu":
+        with FMUPlant(actuator) as fmu:
+            result = run(actuator, params, run_scenario, plant=fmu)
+    else:
+        result = run(actuator, params, run_scenario)
+    values = dataclasses.asdict(metrics(result))
+    if show is not None:
+        show(values)
+    if output is not None:
+        try:
+            result.frame.to_csv(output, index=False)
+        except OSError as err:
+            raise OutputWriteError(f"the signals could not be written to {output} ({err.strerror or err}); the run's "
+                                   f"metrics: {values}", values) from None
+    return values
+
+
+def _print_metrics(values: dict) -> None:
+    for key, value in values.items():
+        print(f"{key:>16} = {value:.6g}", flush=True)
 
 
 def _overrides(pairs: list[str]) -> dict[str, float]:
@@ -48,6 +96,9 @@ def main(argv: list[str] | None = None) -> int:
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="override one parameter (SI units); repeatable")
     sim.add_argument("--output", type=Path, help="CSV file for the recorded signals")
+    sim.add_argument("--plant", default="fast", choices=tuple(PLANTS),
+                     help="fast: compiled loop over the plant FMU (default); fmu: Python master over the plant "
+                          "FMU; reference: Python master over the reference equations")
     fig = commands.add_parser("figures", help="Figures 6 and 8-13 and closed_loop.csv for Table 1's sets")
     fig.add_argument("--output", type=Path, default=Path("results"), help="directory (default results/)")
     fig.add_argument("--workers", type=int, default=2)
@@ -61,9 +112,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         if args.command == "simulate":
-            result = simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output)
-            for key, value in result.items():
-                print(f"{key:>16} = {value:.6g}")
+            print(f"plant: {args.plant}, {PLANTS[args.plant]}", flush=True)
+            simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output, args.plant,
+                     show=_print_metrics)
         elif args.command == "optimize":
             from .optimize import run_optimizations
 
@@ -78,11 +129,17 @@ def main(argv: list[str] | None = None) -> int:
             table = write_closed_loop_results(args.output, workers=args.workers)
             write_bode_figures(args.output)
             print(table.to_string(index=False))
-    except ValueError as err:
+    except DesignError as err:          # valid parameters whose controllers cannot be designed
+        print(f"failed: {err}", file=sys.stderr)
+        return 1
+    except (ValueError, FileNotFoundError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     except ClosedLoopFailure as err:
         print(f"failed: {err}", file=sys.stderr)
+        return 1
+    except (OutputWriteError, FolderInUse, MachineryFailure) as err:
+        print(f"error: {err}", file=sys.stderr)
         return 1
     return 0
 

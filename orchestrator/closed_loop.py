@@ -10,6 +10,7 @@ outside in and applies their outputs over [t_k, t_k+1).
 
 from __future__ import annotations
 
+import time
 from typing import Mapping, Protocol
 
 import numpy as np
@@ -27,6 +28,9 @@ from .reference import equations
 from .scenarios import Scenario
 from .stiff import IntegrationError, Sdirk3
 
+WALL_BUDGET = 300.0
+"""Wall time [s] a closed loop may take before it fails (the Python reference loop takes 2-6 s on
+this machine for a 2 s scenario; a run past this is a stiff model crawling, not a result coming)."""
 SUBSTEPS = 1
 """Integration steps of the reference plant per communication step (see tests/test_closed_loop_accuracy)."""
 
@@ -85,11 +89,12 @@ class ReferencePlant:
 
 def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant: Plant | None = None,
         rate: float = CONTROL_RATE, controller_design: CascadeDesign | None = None,
-        compensate_friction: bool = True) -> ClosedLoopRun:
+        compensate_friction: bool = True, wall_budget: float = WALL_BUDGET) -> ClosedLoopRun:
     """Run ``actuator`` with parameters ``params`` through ``scenario`` at ``rate`` [Hz].
 
     The controllers are designed for ``params`` unless ``controller_design`` is given. Raises
-    ValueError for bad input and ClosedLoopFailure when the loop diverges.
+    ValueError for bad input and ClosedLoopFailure when the loop diverges or takes more than
+    ``wall_budget`` seconds.
     """
     if actuator not in ACTUATORS:
         raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
@@ -109,8 +114,13 @@ def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, plant
     input_names = [name for name, _ in plant_units(actuator, "inputs")]
     output_names = [name for name, _ in plant_units(actuator, "outputs")]
     rows = []
+    deadline = time.monotonic() + wall_budget
     for k in range(n + 1):
         t = k * h
+        if time.monotonic() > deadline:
+            raise ClosedLoopFailure(f"{actuator} closed loop stopped at t = {t:.4f} s of {scenario.duration:g} s: "
+                                    f"over its wall-time budget of {wall_budget:g} s (the plant integrates too "
+                                    f"slowly at these parameters)")
         y = plant.measurements()
         F_ref = scenario.reference(t)
         failure = measurement_failure(actuator, t, y)

@@ -43,20 +43,29 @@ def build_stamp_guid(path: Path) -> str | None:
 def integrity_problem(path: Path, expected_guid: str | None = None) -> str | None:
     """Why the archive ``path`` is damaged (None when every member's CRC holds and its
     modelDescription.xml reads, with ``expected_guid`` when given)."""
+    return _inspect(path, expected_guid)[0]
+
+
+def _inspect(path: Path, expected_guid: str | None) -> tuple[str | None, ModelDescription | None]:
     try:
         with zipfile.ZipFile(path) as archive:
             bad = archive.testzip()
     except (OSError, zipfile.BadZipFile, EOFError, ValueError) as err:
-        return f"not a readable zip archive ({type(err).__name__}: {err})"
+        return f"not a readable zip archive ({type(err).__name__}: {err})", None
     if bad is not None:
-        return f"member {bad} fails its CRC check"
+        return f"member {bad} fails its CRC check", None
     try:
         description = read_model_description(str(path), validate=False)
     except Exception as err:  # noqa: BLE001 - FMPy raises many kinds for a bad description
-        return f"modelDescription.xml does not read ({type(err).__name__}: {err})"
+        return f"modelDescription.xml does not read ({type(err).__name__}: {err})", None
     if expected_guid is not None and description.guid != expected_guid:
-        return f"its GUID {description.guid} is not the {expected_guid} of its build"
-    return None
+        return f"its GUID {description.guid} is not the {expected_guid} of its build", description
+    return None, description
+
+
+_CHECKED: dict[tuple, ModelDescription] = {}
+"""Descriptions of FMU files found intact, by (path, mtime, size, build GUID): a file is read and
+CRC-checked once per version, not at every instance."""
 
 
 def check_fmu(path: Path | str, model_name: str | None = None) -> ModelDescription:
@@ -67,10 +76,14 @@ def check_fmu(path: Path | str, model_name: str | None = None) -> ModelDescripti
     if not path.is_file():
         raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs")
     stamp_guid = build_stamp_guid(path)
-    problem = integrity_problem(path, stamp_guid)
-    if problem is not None:
-        raise _rebuild(path, f"the FMU is damaged: {problem}")
-    description = read_model_description(str(path), validate=False)
+    stat = path.stat()
+    version = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, stamp_guid)
+    description = _CHECKED.get(version)
+    if description is None:
+        problem, description = _inspect(path, stamp_guid)
+        if problem is not None:
+            raise _rebuild(path, f"the FMU is damaged: {problem}")
+        _CHECKED[version] = description
     if model_name is not None and description.modelName != model_name:
         raise _rebuild(path, f"the FMU is of model {description.modelName}, not {model_name}")
     return description

@@ -45,7 +45,7 @@ class ControllerFMU:
 
     def __init__(self, actuator: str, fmu: Path):
         self.actuator = actuator
-        self.fmu = FMUSlave(fmu, f"{actuator}_controller")
+        self.fmu = FMUSlave(fmu, f"{actuator}_controller", f"BrakeByWire.Control.{CONTROLLER_FMUS[actuator]}")
         self.types = {v.name: v.type for v in self.fmu.description.modelVariables}
         self.input_names = ["F_ref", *CONTROLLER_INPUTS[actuator]]
         self.output_names = [name for name, _ in plant_units(actuator, "inputs")] + list(INTERNAL_SIGNALS[actuator])
@@ -109,7 +109,11 @@ class FMUClosedLoop:
         plant_fmu = fmu_path(actuator, fmu_directory)
         controller_fmu = fmu_path(CONTROLLER_FMUS[actuator], fmu_directory)
         self.plant = FMUPlant(actuator, plant_fmu)
-        self.controller = ControllerFMU(actuator, controller_fmu)
+        try:
+            self.controller = ControllerFMU(actuator, controller_fmu)
+        except BaseException:
+            self.plant.close()
+            raise
 
     def run(self, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
             compensate_friction: bool = True) -> ClosedLoopRun:

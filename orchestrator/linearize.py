@@ -25,8 +25,10 @@ from typing import Mapping
 
 import control as ct
 import numpy as np
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Model
+
+from .fmu_archive import Unpacked
 
 REL_STEP = 1e-6
 """Relative finite-difference step (central differences: truncation ~ step^2, rounding ~ 1e-16/step)."""
@@ -72,9 +74,14 @@ def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint,
         raise ValueError(f"{not_states} are not continuous states of {Path(fmu).name}; states: {state_names}")
     if directional is None:
         directional = bool(description.modelExchange.providesDirectionalDerivative)
-    model = FMU2Model(guid=description.guid, unzipDirectory=extract(str(fmu)),
-                      modelIdentifier=description.modelExchange.modelIdentifier, instanceName="linearize")
-    model.instantiate()
+    unpacked = Unpacked(fmu)
+    try:
+        model = FMU2Model(guid=description.guid, unzipDirectory=unpacked.directory,
+                          modelIdentifier=description.modelExchange.modelIdentifier, instanceName="linearize")
+        model.instantiate()
+    except BaseException:
+        unpacked.remove()
+        raise
     try:
         model.setupExperiment(startTime=0.0)
         model.setReal([variables[n].valueReference for n in parameters], [float(v) for v in parameters.values()])
@@ -111,6 +118,7 @@ def linearize(fmu: Path, parameters: Mapping[str, float], point: OperatingPoint,
         model.terminate()
     finally:
         model.freeInstance()
+        unpacked.remove()
     return ct.ss(A, B, C, D, inputs=input_names, outputs=outputs, states=state_names, name=f"{Path(fmu).stem} linearized")
 
 

@@ -26,6 +26,9 @@ TOLERANCE = 1e-8
 MAX_ITERATIONS = 6
 """Newton iterations per stage before the step counts as not converging."""
 
+MAX_SPLITS = 12
+"""Halvings of a failing step before the integration fails (a step of h / 4096)."""
+
 Rhs = Callable[[np.ndarray], np.ndarray]
 
 
@@ -49,8 +52,12 @@ class Sdirk3:
     def reset(self) -> None:
         self._J = self._M_inv = None
 
-    def step(self, f: Rhs, x: np.ndarray, h: float) -> np.ndarray:
-        """x(t + h) from x(t); ``f`` is the right-hand side with the inputs held (zero-order hold)."""
+    def step(self, f: Rhs, x: np.ndarray, h: float, splits: int = 0) -> np.ndarray:
+        """x(t + h) from x(t); ``f`` is the right-hand side with the inputs held (zero-order hold).
+
+        A step that fails is split in halves, at most MAX_SPLITS times over (``splits`` so far):
+        beyond that IntegrationError, since a step of 2**-MAX_SPLITS h that still fails means the
+        model is not integrable at these parameters, and splitting on would only run for hours."""
         for attempt in range(3):
             if self._J is None or attempt > 0:
                 self._J = self._jacobian(f, x)
@@ -62,10 +69,10 @@ class Sdirk3:
             if result is not None:
                 return result
         # Still failing with a fresh Jacobian: split the step.
-        if h < 1e-9:
-            raise IntegrationError(f"implicit stages do not converge (step {h:.3g} s)")
-        half = self.step(f, x, h / 2)
-        return self.step(f, half, h / 2)
+        if h < 1e-9 or splits >= MAX_SPLITS:
+            raise IntegrationError(f"implicit stages do not converge (step {h:.3g} s, split {splits} times)")
+        half = self.step(f, x, h / 2, splits + 1)
+        return self.step(f, half, h / 2, splits + 1)
 
     def _try(self, f: Rhs, x: np.ndarray, h: float) -> np.ndarray | None:
         weight = h / self.scale            # Newton corrections in units of tol * scale

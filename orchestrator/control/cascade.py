@@ -42,7 +42,7 @@ from .. import ACTUATORS
 from ..parameters import check_values
 from . import plants
 from .rational import Zpk, from_ss
-from .youla import LoopDesign, LoopSpec, design_loop
+from .youla import DesignError, LoopDesign, LoopSpec, design_loop
 
 HZ = 2 * math.pi
 ZETA = 1 / math.sqrt(2)
@@ -105,6 +105,14 @@ def design(actuator: str, params: Mapping[str, float]) -> CascadeDesign:
     if actuator not in ACTUATORS:
         raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
     p = check_values(actuator, dict(params))
+    try:
+        return _design(actuator, p)
+    except (np.linalg.LinAlgError, ArithmeticError) as err:     # physical, but too extreme to compute with
+        raise DesignError(f"{actuator} controllers cannot be designed for these parameters: the design's "
+                          f"numerics failed ({type(err).__name__}: {err})") from err
+
+
+def _design(actuator: str, p: Mapping[str, float]) -> CascadeDesign:
     specs = loop_specs(actuator)
     if actuator == "EHB":
         plant = from_ss(plants.ehb_plant(p), specs[0].omega_n)

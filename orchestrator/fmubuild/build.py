@@ -122,25 +122,55 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
     platform_names = ",".join(p.name for p in platforms)
     inputs = _digest(_input_files(library) + _binary_inputs(),
                      f"{target.class_name}|{compiler}|{platform_names if compiler == 'embedded' else ''}")
-    if destination.is_file() and stamp.get("inputs") == inputs:
+    damage = _damage(destination, stamp.get("guid"))
+    if damage is None and stamp.get("inputs") == inputs:
         return Outcome(target, "up to date", time.monotonic() - started)
     package_file = library / "package.mo"
     if compiler == "omc":
         build_with_omc(find_omc(), package_file, target.class_name, destination)
-        _write_stamp(stamp_path, {"inputs": inputs, "compiler": compiler})
-        return Outcome(target, "built", time.monotonic() - started, "OpenModelica")
+        _write_stamp(stamp_path, {"inputs": inputs, "compiler": compiler, "guid": _guid(destination)})
+        return Outcome(target, "built", time.monotonic() - started, _rebuilt("OpenModelica", damage))
     flat = load_flat_model(package_file, target.class_name, library.parent)
     model_c, description, n_loops = generate_sources(flat, target.name)
     generated = _digest(_binary_inputs(), model_c + description.decode() + platform_names)
     detail = (f"states {len(flat.states)}, event indicators {len(flat.relations.relations)}, "
               f"algebraic loops {n_loops}")
-    if destination.is_file() and stamp.get("generated") == generated:
-        _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
+    guid = _guid(description)
+    damage = _damage(destination, guid)
+    if damage is None and stamp.get("generated") == generated:
+        _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
         return Outcome(target, "unchanged", time.monotonic() - started, detail)
     compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
                      destination, platforms)
-    _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler})
-    return Outcome(target, "built", time.monotonic() - started, detail)
+    _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
+    return Outcome(target, "built", time.monotonic() - started, _rebuilt(detail, damage))
+
+
+def _damage(fmu: Path, guid: str | None) -> str | None:
+    """Why the FMU file must be rebuilt although its sources did not change: missing, a member
+    failing its CRC, or a GUID other than its build's (another model's FMU under this name)."""
+    from ..fmu_archive import integrity_problem
+
+    if not fmu.is_file():
+        return "missing"
+    if guid is None:
+        return "no GUID recorded for it"
+    return integrity_problem(fmu, guid)
+
+
+def _guid(fmu_or_description: Path | bytes) -> str:
+    """The GUID in an FMU file's modelDescription.xml, or in the text of one."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    if isinstance(fmu_or_description, Path):
+        with zipfile.ZipFile(fmu_or_description) as archive:
+            fmu_or_description = archive.read("modelDescription.xml")
+    return ET.fromstring(fmu_or_description).attrib["guid"]
+
+
+def _rebuilt(detail: str, damage: str | None) -> str:
+    return detail if damage in (None, "missing", "no GUID recorded for it") else f"{detail}; the file was damaged: {damage}"
 
 
 def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str,

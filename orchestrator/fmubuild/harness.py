@@ -6,6 +6,7 @@ reference run as a fraction of the reference's peak, the measure of the project'
 """
 from __future__ import annotations
 
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from collections.abc import Callable, Mapping
@@ -45,7 +46,13 @@ def cosimulate(fmu: Path, inputs: InputFunction, stop_time: float, step: float =
     unknown = sorted((set(parameters or {}) | set(names) | set(inputs(0.0))) - set(references))
     if unknown:
         raise ValueError(f"{fmu.name} has no variable(s) {', '.join(unknown)}")
-    slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)),
+    with tempfile.TemporaryDirectory(prefix="fmubuild-cosimulate-") as unzipped:    # removed afterwards
+        return _cosimulate(fmu, description, extract(str(fmu), unzipdir=unzipped), inputs, stop_time, step,
+                           parameters, references, names)
+
+
+def _cosimulate(fmu, description, unzipped, inputs, stop_time, step, parameters, references, names) -> pd.DataFrame:
+    slave = FMU2Slave(guid=description.guid, unzipDirectory=unzipped,
                       modelIdentifier=description.coSimulation.modelIdentifier, instanceName=fmu.stem)
     slave.instantiate()
     try:

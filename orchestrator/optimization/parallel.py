@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 import multiprocessing
 import os
+import threading
 import time
 import traceback
 import warnings
@@ -125,11 +126,29 @@ def limit_native_threads(threads: int | None = 1) -> None:
     _THREAD_LIMIT = threadpool_limits(limits=threads)
 
 
+PARENT_POLL = 0.5
+"""Seconds between a worker's checks that its parent process is still alive."""
+
+
+def _watch_parent(parent: int) -> None:
+    """Exit this process as soon as ``parent`` is no longer its parent (it died: SIGKILL, a crash),
+    instead of finishing an evaluation nobody will read, 185 MB held for minutes."""
+    while os.getppid() == parent:
+        time.sleep(PARENT_POLL)
+    os._exit(70)
+
+
+def _start_worker(threads: int | None, parent: int) -> None:
+    limit_native_threads(threads)
+    threading.Thread(target=_watch_parent, args=(parent,), name="parent-watchdog", daemon=True).start()
+
+
 def worker_pool(workers: int, threads_per_worker: int | None = 1) -> ProcessPoolExecutor:
     """``workers`` worker processes, spawned (so each starts clean) with their native thread pools
-    capped at ``threads_per_worker`` (``None``: as the libraries start them)."""
+    capped at ``threads_per_worker`` (``None``: as the libraries start them); each exits within
+    PARENT_POLL seconds of its parent's death."""
     return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=limit_native_threads, initargs=(threads_per_worker,))
+                               initializer=_start_worker, initargs=(threads_per_worker, os.getpid()))
 
 
 def evaluate_point_on_dask(objective: Objective, params: Mapping[str, float]) -> PointResult:
