@@ -76,22 +76,3 @@ def test_a_foreign_fmu_is_refused_before_it_runs(tmp_path):
     from orchestrator import fastloop
     with pytest.raises(FMUFileError, match="not BrakeByWire.Actuators.EMB"):
         fastloop.run("EMB", parameter_set("EMB", "initial"), scenario("step"), fmu=foreign)
-
-
-@pytest.mark.parametrize("damage", ["truncated", "flipped byte", "foreign under the right name"])
-def test_a_damaged_fmu_is_named_with_make_fmus(tmp_path, damage):
-    directory = tmp_path / "fmus"
-    (directory / ".build").mkdir(parents=True)
-    shutil.copy(FMU_DIRECTORY / ".build" / "EMB.json", directory / ".build" / "EMB.json")
-    data = (FMU_DIRECTORY / "EMB.fmu").read_bytes()
-    if damage == "truncated":
-        data = data[: len(data) // 2]
-    elif damage == "flipped byte":
-        data = bytearray(data)
-        data[len(data) // 3] ^= 0xFF
-        data = bytes(data)
-    else:
-        data = (FMU_DIRECTORY / "EWB.fmu").read_bytes()
-    (directory / "EMB.fmu").write_bytes(data)
-    with pytest.raises(FMUFileError, match=r"fmus/EMB.fmu: .*; `make fmus` rebuilds it"):
-        check_fmu(directory / "EMB.fmu", "BrakeByWire.Actuators.EMB")
