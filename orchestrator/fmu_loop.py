@@ -16,6 +16,7 @@ Both return a ``frame.ClosedLoopRun`` with the columns of ``frame.frame_columns`
 from __future__ import annotations
 
 import ctypes
+import time
 from pathlib import Path
 from typing import Mapping
 
@@ -24,7 +25,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Boolean, fmi2ValueReference
 
 from . import ACTUATORS
-from .frame import ClosedLoopFailure, control_failure, ClosedLoopRun, frame_columns, measurement_failure, plant_units
+from .closed_loop import WALL_BUDGET
 from .control.discrete import CONTROL_RATE
 from .controller_parameters import controller_parameters
 from .fmu_plant import FMU_DIRECTORY, FMUPlant, FMUSlave, fmu_path
@@ -136,8 +137,12 @@ class FMUClosedLoop:
         measured = CONTROLLER_INPUTS[actuator]
         output_names = [name for name, _ in plant_units(actuator, "outputs")]
         rows = []
+        deadline = time.monotonic() + WALL_BUDGET
         for k in range(n + 1):
             t = k * h
+            if time.monotonic() > deadline:
+                raise ClosedLoopFailure(f"{actuator} all-FMU loop stopped at t = {t:.4f} s: over its wall-time "
+                                        f"budget of {WALL_BUDGET:g} s")
             y = plant.measurements()
             failure = measurement_failure(actuator, t, y)
             if failure:

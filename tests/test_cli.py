@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import time
+from pathlib import Path
+
 import pandas as pd
+import pytest
 
 from orchestrator.__main__ import main
 from orchestrator.parameters import parameter_set
@@ -33,3 +37,23 @@ def test_table_and_figures_from_cases(tmp_path):
     assert table.loc[0, "paper_E_usage_J"] == 174.42 and table.loc[0, "status"] == "ok"
     paths = write_closed_loop_figures(results, tmp_path)
     assert [p.name for p in paths] == ["figure11_EHB_ramp.png"] and paths[0].stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("where", ["directory", "under a file", "read-only file system"])
+def test_a_bad_output_path_is_refused_before_the_run(tmp_path, where, capsys):
+    (tmp_path / "file.txt").write_text("")
+    output = {"directory": tmp_path, "under a file": tmp_path / "file.txt" / "run.csv",
+              "read-only file system": Path("/proc/run.csv")}[where]
+    started = time.monotonic()
+    assert main(["simulate", "--actuator", "EHB", "--plant", "reference", "--output", str(output)]) == 2
+    assert time.monotonic() - started < 2, "refused before the (several seconds long) reference run"
+    error = capsys.readouterr().err
+    assert error.startswith("error: --output") and ("choose another path" in error or "give a file name" in error)
+
+
+def test_metrics_are_printed_before_a_write_error(capsys):
+    """/dev/full accepts the open and fails the write (ENOSPC), as a full disk does after the check."""
+    assert main(["simulate", "--actuator", "EHB", "--output", "/dev/full"]) == 1
+    captured = capsys.readouterr()
+    assert "E_usage_J = 22.6" in captured.out                       # the result, not lost
+    assert "could not be written to /dev/full" in captured.err and "'E_usage_J': 22.6" in captured.err
