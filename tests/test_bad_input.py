@@ -85,14 +85,15 @@ def test_command_line_gives_a_result_a_clear_error_or_a_closed_loop_failure(case
                *(f"--param={name}={value!r}" for name, value in overrides.items())]
     done = subprocess.run(command, capture_output=True, text=True, cwd=REPOSITORY, timeout=TIME_LIMIT)
     assert "Traceback" not in done.stderr, done.stderr
+    last = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""     # after any numpy warnings
     if done.returncode == 0:
         assert "E_usage_J" in done.stdout and "plant: fast" in done.stdout
         OUTCOMES["cli: result"] += 1
     elif done.returncode == 2:
-        assert done.stderr.startswith("error: ") and _names_a_parameter(done.stderr, overrides), done.stderr
+        assert last.startswith("error: ") and _names_a_parameter(last, overrides), done.stderr
         OUTCOMES["cli: clear error"] += 1
     else:
-        assert done.returncode == 1 and done.stderr.startswith("failed: "), (done.returncode, done.stderr)
+        assert done.returncode == 1 and last.startswith("failed: "), (done.returncode, done.stderr)
         OUTCOMES["cli: failed (design or closed loop)"] += 1
 
 

@@ -111,6 +111,9 @@ def ehb_plant(p: Mapping[str, float]) -> ct.StateSpace:
     stiff = p["beta_hf"] / p["V_cyl"]
     u0, Cd, rho = EHB_U0, p["C_d"], p["rho"]
     dP_build = p["P_in"] - P_c0
+    if not dP_build > 0:
+        raise ValueError(f"EHB.P_in = {p['P_in']:g} Pa cannot fill the cylinder at the design's operating "
+                         f"pressure {P_c0:g} Pa: allowed P_in > {P_c0:g} Pa for these V_cyl, beta_hf and S_p")
     A11 = (-Cd * p["S_b"] * u0 * stiff / math.sqrt(2 * rho * dP_build)
            - Cd * p["S_d"] * (1 - u0) * stiff / math.sqrt(2 * rho * P_c0))
     B1 = Cd * p["S_b"] * math.sqrt(2 / rho * dP_build) + Cd * p["S_d"] * math.sqrt(2 / rho * P_c0)
