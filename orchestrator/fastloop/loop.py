@@ -9,6 +9,7 @@ message). The controllers are designed and discretized in Python exactly as for
 from __future__ import annotations
 
 import atexit
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,9 +37,14 @@ MISUSE = ("must not be called in the current state", "cannot be set in the curre
           "unknown value reference", "null array")
 """What the FMU runtime says when it was called wrongly (a machinery failure, not the design's)."""
 
-_PLANTS: dict[tuple[str, Path], tuple[tuple[int, int], kernel.KernelPlant]] = {}
-"""One kernel instance per (actuator, FMU file) and process, reused by every run, with the file's
-(mtime, size) it was opened for: an FMU rebuilt by `make fmus` is opened afresh."""
+_PLANTS: dict[tuple[int, str, Path], tuple[tuple[int, int], kernel.KernelPlant]] = {}
+"""One kernel instance per (thread, actuator, FMU file), reused by every run of that thread, with
+the file's (mtime, size) it was opened for: an FMU rebuilt by `make fmus` is opened afresh. An FMU
+instance must never be entered from two threads at once (a Dask worker runs one task per thread);
+one instance per thread lets them run in parallel, where a lock would take turns. Each instance
+loads its own copy of the FMU's library (``PlantFMU.library``)."""
+_PLANTS_LOCK = threading.Lock()
+"""Guards ``_PLANTS`` itself (threads add and drop entries)."""
 
 
 @dataclass(frozen=True)
@@ -89,26 +95,47 @@ def simulate(actuator: str, params: Mapping[str, float], scenario: Scenario, *, 
 
 
 def _plant(actuator: str, fmu: Path | None) -> kernel.KernelPlant:
-    """The process's kernel instance of ``fmu`` (default ``fmus/<actuator>.fmu``), opened on first use."""
+    """This thread's kernel instance of ``fmu`` (default ``fmus/<actuator>.fmu``), opened on first use."""
     path = (Path(fmu) if fmu else FMU_DIRECTORY / f"{actuator}.fmu").resolve()
     try:
         stat = path.stat()
     except FileNotFoundError:
         raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs") from None
     version = (stat.st_mtime_ns, stat.st_size)
-    key = (actuator, path)
-    if key in _PLANTS and _PLANTS[key][0] != version:
-        _PLANTS.pop(key)[1].close()
-    if key not in _PLANTS:
-        _PLANTS[key] = (version, kernel.KernelPlant(plant_fmu(actuator, path)))
-    return _PLANTS[key][1]
+    key = (threading.get_ident(), actuator, path)
+    live = {t.ident for t in threading.enumerate()}
+    with _PLANTS_LOCK:
+        entry = _PLANTS.get(key)
+        stale = [k for k in _PLANTS if k[0] not in live]          # instances of finished threads
+        stale += [key] if entry is not None and entry[0] != version else []    # of a rebuilt FMU
+        closing = [_PLANTS.pop(k)[1] for k in stale]
+        current = _PLANTS.get(key)
+    for plant in closing:
+        plant.close()
+    if current is not None:
+        return current[1]
+    plant = kernel.KernelPlant(plant_fmu(actuator, path))
+    with _PLANTS_LOCK:
+        _PLANTS[key] = (version, plant)
+    return plant
+
+
+def _drop(plant: kernel.KernelPlant) -> None:
+    """Forget and free ``plant`` (an instance in a state it should not be in is not reused)."""
+    with _PLANTS_LOCK:
+        for key in [k for k, (_, p) in _PLANTS.items() if p is plant]:
+            del _PLANTS[key]
+    plant.close()
 
 
 @atexit.register
 def close_plants() -> None:
     """Free every kernel FMU instance of this process."""
-    while _PLANTS:
-        _PLANTS.popitem()[1][1].close()
+    with _PLANTS_LOCK:
+        plants = [plant for _, plant in _PLANTS.values()]
+        _PLANTS.clear()
+    for plant in plants:
+        plant.close()
 
 
 def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu) -> kernel.Problem:

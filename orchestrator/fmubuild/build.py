@@ -143,7 +143,9 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
     compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
                      destination, platforms)
     _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
-    return Outcome(target, "built", time.monotonic() - started, _rebuilt(detail, damage))
+    # Damaged only if the sources did not change (else the old file is simply of the old model).
+    return Outcome(target, "built", time.monotonic() - started,
+                   _rebuilt(detail, damage if stamp.get("generated") == generated else None))
 
 
 def _damage(fmu: Path, guid: str | None) -> str | None:
