@@ -6,7 +6,10 @@ import threading
 
 import pytest
 
+from fmpy.fmi1 import FMICallException
+
 from orchestrator import fastloop
+from orchestrator.stiff import IntegrationError
 from orchestrator.fmu_plant import FMUPlant
 from orchestrator.optimization.log import EvaluationLog
 from orchestrator.optimization.search import Problem, SearchSettings, optimize
@@ -60,8 +63,16 @@ def test_a_plant_per_thread_and_a_shared_plant_never_crash():
         alone = steps(plant)
     own = _in_threads(lambda i: steps(FMUPlant("EHB")))
     assert own == [alone, alone]
-    with FMUPlant("EHB") as shared:     # its lock keeps two threads out of the instance at once
-        _in_threads(lambda i: [steps(shared) for _ in range(3)])
+    def interleaved(plant):
+        """Two threads resetting and stepping one plant get nonsense in time (an FMU error status
+        is a fair answer), but never a crash: its lock keeps them out of the instance at once."""
+        try:
+            return steps(plant)
+        except (IntegrationError, FMICallException):
+            return None
+
+    with FMUPlant("EHB") as shared:
+        _in_threads(lambda i: [interleaved(shared) for _ in range(3)])
 
 
 @pytest.mark.slow
