@@ -26,6 +26,7 @@ from fmpy.fmi2 import fmi2Boolean, fmi2ValueReference
 
 from . import ACTUATORS
 from .closed_loop import WALL_BUDGET
+from .frame import ClosedLoopFailure, control_failure, ClosedLoopRun, frame_columns, measurement_failure, plant_units
 from .control.discrete import CONTROL_RATE
 from .controller_parameters import controller_parameters
 from .fmu_plant import FMU_DIRECTORY, FMUPlant, FMUSlave, fmu_path
