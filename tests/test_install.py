@@ -1,0 +1,44 @@
+"""A non-editable install (`pip install .`) run from another directory finds the checkout's
+modelica/ and fmus/ through the setting BRAKEBYWIRE_HOME (orchestrator.paths), and says what to do
+without it."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+CHECKOUT = Path(__file__).resolve().parents[1]
+PROBE = """
+import json, orchestrator, orchestrator.paths as paths
+from orchestrator import fastloop, modelica
+from orchestrator.parameters import parameter_set
+from orchestrator.scenarios import Scenario
+run = fastloop.run("EMB", parameter_set("EMB", "initial"), Scenario("short", duration=0.01))
+print(json.dumps({"package": orchestrator.__file__, "modelica": str(paths.MODELICA_DIRECTORY),
+                  "fmus": str(paths.FMU_DIRECTORY), "classes": len(modelica.list_classes()),
+                  "rows": len(run.frame)}))
+"""
+
+
+def test_an_installed_copy_run_elsewhere_finds_modelica_and_fmus(tmp_path):
+    site = tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+                    "--target", str(site), str(CHECKOUT)], check=True, cwd=tmp_path, capture_output=True)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    environment = {**os.environ, "PYTHONPATH": str(site), "BRAKEBYWIRE_HOME": str(CHECKOUT),
+                   "BRAKEBYWIRE_BUILD": str(tmp_path / "build")}
+    found = subprocess.run([sys.executable, "-c", PROBE], cwd=elsewhere, env=environment, capture_output=True,
+                           text=True)
+    assert found.returncode == 0, found.stderr[-2000:]
+    result = json.loads(found.stdout.splitlines()[-1])
+    assert Path(result["package"]).is_relative_to(site), "the installed copy must be the one imported"
+    assert Path(result["modelica"]) == CHECKOUT / "modelica" and Path(result["fmus"]) == CHECKOUT / "fmus"
+    assert result["classes"] > 50 and result["rows"] == 201
+    del environment["BRAKEBYWIRE_HOME"]
+    missing = subprocess.run([sys.executable, "-c", PROBE], cwd=elsewhere, env=environment, capture_output=True,
+                             text=True)
+    assert missing.returncode != 0 and "BRAKEBYWIRE_HOME" in missing.stderr, missing.stderr[-2000:]
