@@ -32,11 +32,10 @@ from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2True, fmi2ValueReference
 
 from .fmu_archive import Unpacked, actuator_model, check_fmu
 from .parameters import check_values
+from .paths import FMU_DIRECTORY, missing  # noqa: F401 - FMU_DIRECTORY re-exported
 from .reference import equations
 from .stiff import IntegrationError
 
-FMU_DIRECTORY = Path(__file__).resolve().parent.parent / "fmus"
-"""Where ``make fmus`` writes the actuator FMUs."""
 RELATIVE_TOLERANCE = 1e-6
 """CVODE relative tolerance passed to fmi2SetupExperiment."""
 
@@ -45,7 +44,7 @@ def fmu_path(name: str, directory: Path = FMU_DIRECTORY) -> Path:
     """``directory/<name>.fmu``; FileNotFoundError naming ``make fmus`` when it is not there."""
     path = Path(directory) / f"{name}.fmu"
     if not path.is_file():
-        raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs")
+        raise FileNotFoundError(missing(path))
     return path
 
 

@@ -15,7 +15,9 @@ import numpy as np
 import pandas as pd
 import rumoca
 
-MODELICA_ROOT = Path(__file__).resolve().parent.parent / "modelica"
+from .paths import MODELICA_DIRECTORY
+
+MODELICA_ROOT = MODELICA_DIRECTORY
 PACKAGE = "BrakeByWire"
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -24,9 +25,14 @@ print(json.dumps({"package": orchestrator.__file__, "modelica": str(paths.MODELI
 
 
 def test_an_installed_copy_run_elsewhere_finds_modelica_and_fmus(tmp_path):
+    # pip builds in the source tree (setuptools writes build/ and *.egg-info there), so it builds from a
+    # copy of what a source distribution holds, leaving the checkout untouched.
+    source = tmp_path / "source"
+    shutil.copytree(CHECKOUT, source, ignore=shutil.ignore_patterns(".git", ".venv", "build", "fmus", "results",
+                                                                     "*.egg-info", "__pycache__"))
     site = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
-                    "--target", str(site), str(CHECKOUT)], check=True, cwd=tmp_path, capture_output=True)
+                    "--target", str(site), str(source)], check=True, cwd=tmp_path, capture_output=True)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     environment = {**os.environ, "PYTHONPATH": str(site), "BRAKEBYWIRE_HOME": str(CHECKOUT),

@@ -19,13 +19,15 @@ from pathlib import Path
 
 import fmpy
 
+from ..paths import BUILD_DIRECTORY
+
 SOURCE_DIR = Path(__file__).resolve().parent / "c"
 SOURCES = ("fmu_me.c", "sdirk.c", "loop.c")
 HEADERS = ("kernel.h", "fmu_me.h", "sdirk.h")
 RUNTIME_DIR = Path(__file__).resolve().parent.parent / "fmubuild" / "runtime"
 SHARED = ("dense_lu.h",)
 """Taken from the FMU runtime (RUNTIME_DIR), so the kernel and the FMUs share one LU routine."""
-BUILD_DIR = Path(__file__).resolve().parent.parent.parent / "build" / "fastloop"
+BUILD_DIR = BUILD_DIRECTORY / "fastloop"
 """Where the kernel is built (git-ignored)."""
 FMI_HEADERS_DIR = Path(fmpy.__file__).parent / "c-code"
 """The FMI 2.0 headers FMPy ships (fmi2FunctionTypes.h)."""

@@ -30,6 +30,7 @@ from ..scenarios import Scenario
 from ..stiff import MAX_ITERATIONS, TOLERANCE
 from . import kernel
 from ..fmu_plant import FMU_DIRECTORY
+from ..paths import missing
 from ..optimization.parallel import MachineryFailure
 from .plant import plant_fmu
 
@@ -100,7 +101,7 @@ def _plant(actuator: str, fmu: Path | None) -> kernel.KernelPlant:
     try:
         stat = path.stat()
     except FileNotFoundError:
-        raise FileNotFoundError(f"{path} does not exist: run `make fmus` to build the FMUs") from None
+        raise FileNotFoundError(missing(path)) from None
     version = (stat.st_mtime_ns, stat.st_size)
     key = (threading.get_ident(), actuator, path)
     live = {t.ident for t in threading.enumerate()}

@@ -11,7 +11,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from .build import ACTUATOR_LIBRARY, COMPILERS, DEFAULT_TARGETS, REPOSITORY, Target, build_all
+from ..paths import FMU_DIRECTORY
+from .build import ACTUATOR_LIBRARY, COMPILERS, DEFAULT_TARGETS, Target, build_all
 from .errors import BuildError
 from .platforms import DEFAULT_PLATFORMS, parse_platforms
 
@@ -36,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
                              "(linux64, win64; default both)")
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
                         help="Modelica package directory (holding package.mo)")
-    parser.add_argument("--output", type=Path, default=REPOSITORY / "fmus", help="directory for the .fmu files")
+    parser.add_argument("--output", type=Path, default=FMU_DIRECTORY, help="directory for the .fmu files")
     args = parser.parse_args(argv)
     if not (args.library / "package.mo").is_file():
         print(f"error: {args.library} holds no package.mo; pass --library the Modelica package directory",

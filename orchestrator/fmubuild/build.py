@@ -14,6 +14,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..paths import MODELICA_DIRECTORY
 from .embedded import compile_and_pack, generate_sources
 from .errors import BuildError
 from .frontend import load_flat_model
@@ -44,7 +45,7 @@ class Outcome:
     detail: str = ""
 
 
-ACTUATOR_LIBRARY = REPOSITORY / "modelica" / "BrakeByWire"
+ACTUATOR_LIBRARY = MODELICA_DIRECTORY / "BrakeByWire"
 ACTUATOR_TARGETS = (
     Target("EHB", "BrakeByWire.Actuators.EHB"),
     Target("EMB", "BrakeByWire.Actuators.EMB"),
