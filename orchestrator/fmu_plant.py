@@ -132,6 +132,8 @@ class FMUSlave:
             try:
                 if self.initialized:
                     slave.terminate()
+            except FMICallException:
+                pass  # an instance in the error state may refuse fmi2Terminate; freeing it is still allowed
             finally:
                 self.initialized = False
                 slave.freeInstance()
