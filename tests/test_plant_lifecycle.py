@@ -49,7 +49,6 @@ def test_close_twice_and_use_after_close_raise_no_crash():
         run("EMB", parameter_set("EMB", "initial"), scenario("step"), plant=plant)
 
 
-@pytest.mark.slow
 def test_a_thousand_open_close_cycles_leave_nothing_behind():
     FMUPlant("EHB").close()         # first use loads what stays loaded (FMPy, ctypes types)
     before = _leftovers()

@@ -75,7 +75,6 @@ def test_a_plant_per_thread_and_a_shared_plant_never_crash():
         _in_threads(lambda i: [interleaved(shared) for _ in range(3)])
 
 
-@pytest.mark.slow
 def test_a_dask_worker_with_two_threads_gives_the_tables_of_the_local_pool(tmp_path):
     from distributed import LocalCluster
 
