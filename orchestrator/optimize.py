@@ -41,7 +41,7 @@ class Budget:
 
 FULL = Budget(tf=SearchSettings(seed=1, maxiter=20, popsize=6, polish_evaluations=40),
               nonlinear=SearchSettings(seed=1, maxiter=14, popsize=5, polish_evaluations=40),
-              pareto=MOSettings(seed=1, pop_size=48, generations=20))
+              pareto=MOSettings(seed=1, pop_size=48, generations=30))
 QUICK = Budget(tf=SearchSettings(seed=1, maxiter=3, popsize=3, polish_evaluations=6),
                nonlinear=SearchSettings(seed=1, maxiter=0, popsize=2, polish_evaluations=0),
                pareto=MOSettings(seed=1, pop_size=10, generations=3))
