@@ -39,6 +39,9 @@ class Budget:
     pareto: MOSettings
 
 
+# The full budget keeps `make optimize` within 10 min on two cores: 8 min 18 s measured idle (issue 16),
+# of which the four-objective searches took 69-99 s per actuator. Their hypervolume grows 0.02-0.2 %
+# over the last quarter of the 30 generations; 40 generations (13 min) added under 0.2 % more.
 FULL = Budget(tf=SearchSettings(seed=1, maxiter=20, popsize=6, polish_evaluations=40),
               nonlinear=SearchSettings(seed=1, maxiter=14, popsize=5, polish_evaluations=40),
               pareto=MOSettings(seed=1, pop_size=48, generations=30))
