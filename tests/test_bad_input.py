@@ -76,7 +76,9 @@ def test_python_api_gives_a_result_a_clear_error_or_a_closed_loop_failure(case, 
     assert time.monotonic() - started < TIME_LIMIT
 
 
-@settings(max_examples=12, deadline=None, derandomize=True, database=None,
+# Six examples: each is a fresh interpreter (about 3 s); the command line only wraps the API above,
+# whose 80 examples explore the values, so these check the exit codes and messages of the wrapping.
+@settings(max_examples=6, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow])
 @given(case=cases())
 def test_command_line_gives_a_result_a_clear_error_or_a_closed_loop_failure(case):

@@ -33,17 +33,21 @@ from orchestrator.scenarios import SCENARIOS, Scenario
 PAPER_CASES = [(actuator, set_name, scenario_name) for actuator in ("EHB", "EMB", "EWB")
                for set_name in PARAMETER_SETS for scenario_name in ("step", "ramp")]
 """Table 1's three sets of every actuator on the step and the ramp."""
-RANDOM_POINTS = 20
-"""Random points of Table 1's space per actuator (seeded), each on the 2 s step: the EMB's largest
-clearances need up to 1.6 s to reach 1 kN, so a shorter run would not see their force build up."""
+RANDOM_POINTS = 10
+"""Random points of Table 1's space per actuator (seeded) that the test checks, each on the 2 s step: the
+EMB's largest clearances need up to 1.6 s to reach 1 kN, so a shorter run would not see their force build
+up. They are the first 10 of the MEASURED_POINTS the tolerances were measured on (the reference loop
+is the slow part of ``make test``: 78 cases took 151 s on two idle cores)."""
+MEASURED_POINTS = 20
+"""Random points per actuator of ``measured_deviations`` (the sweep behind the tolerances)."""
 RANDOM_SEED = 17
 
 TOLERANCE_OF_PEAK = {"F_cl": 1.2e-4, "E_usage": 3e-4, "P_usage": 1.5e-2, "P_cyl": 3e-4, "I_m": 4e-3,
                      "omega_m": 4e-4, "V_in": 2e-2, "I_ref": 2e-2, "omega_ref": 7e-6, "u_ctrl": 5e-4,
                      "u_b": 1.5e-6, "u_d": 1e-6}
 """Largest deviation of the fast path from the reference loop per recorded signal, as a fraction of
-the reference's peak: about ten times the largest measured over the paper's 18 cases and the 60
-random points (``measured_deviations`` below). Measured: F_cl 1.2e-5 (EHB random point 4; 6.4e-6 on
+the reference's peak: about ten times the largest measured over the paper's 18 cases and 60
+random points (``measured_deviations`` below, MEASURED_POINTS per actuator). Measured: F_cl 1.2e-5 (EHB random point 4; 6.4e-6 on
 the paper's sets), E_usage 2.6e-5, P_usage 1.5e-3, V_in 2.1e-3, I_ref 1.8e-3 (EWB paper_tf, whose
 voltage saturates), P_cyl 3.1e-5, I_m 4.1e-4, omega_m 4.0e-5, omega_ref 6.9e-7, u_ctrl 5.1e-5,
 u_b 1.4e-7, u_d 9.5e-8. Both paths run the same controllers and the same SDIRK3 at the same step;
@@ -79,11 +83,12 @@ def reference_runs() -> dict:
         return {key: future.result() for key, future in futures.items()}
 
 
-def random_points(actuator: str) -> list[dict[str, float]]:
-    """RANDOM_POINTS points of Table 1's space of ``actuator`` (uniform, log-scaled where the search is)."""
+def random_points(actuator: str, count: int = RANDOM_POINTS) -> list[dict[str, float]]:
+    """``count`` points of Table 1's space of ``actuator`` (uniform, log-scaled where the search is); the
+    first ``n`` of a larger count are the same points."""
     space = search_space(actuator)
     rng = np.random.default_rng(RANDOM_SEED)
-    return [space.to_physical(rng.random(space.dimension)) for _ in range(RANDOM_POINTS)]
+    return [space.to_physical(rng.random(space.dimension)) for _ in range(count)]
 
 
 def _run_or_failure(function):
@@ -241,7 +246,7 @@ def measured_deviations() -> dict[str, tuple[float, str]]:
     fmu = {actuator: Path("fmus") / f"{actuator}.fmu" for actuator in ("EHB", "EMB", "EWB")}
     cases = [(f"{a} {s} {sc}", a, parameter_set(a, s), SCENARIOS[sc]) for a, s, sc in PAPER_CASES]
     cases += [(f"{a} random {k}", a, p, SCENARIOS["step"]) for a in ("EHB", "EMB", "EWB")
-              for k, p in enumerate(random_points(a))]
+              for k, p in enumerate(random_points(a, MEASURED_POINTS))]
     largest: dict[str, tuple[float, str]] = {}
     for label, actuator, params, scenario in cases:
         found = compare(actuator, params, scenario, fmu[actuator])

@@ -73,10 +73,15 @@ def test_quick_searches_lower_the_cost_of_the_initial_set(first_run):
 
 
 def test_same_seed_gives_identical_tables(first_run, tmp_path):
+    """The EMB again, on one worker instead of two: the same rows of every table and the same front (one
+    actuator, since each actuator's searches are independent; all three again took 27 s of make test)."""
     out, _ = first_run
-    run_optimizations(tmp_path, quick=True, workers=1, actuators=ACTUATORS, progress=False)
-    for name in ("table1.csv", "table2.csv", "table3.csv", *(f"pareto_{a}.csv" for a in ACTUATORS)):
-        pd.testing.assert_frame_equal(pd.read_csv(out / name), pd.read_csv(tmp_path / name))
+    run_optimizations(tmp_path, quick=True, workers=1, actuators=("EMB",), progress=False)
+    for name in ("table1.csv", "table2.csv", "table3.csv"):
+        first, again = pd.read_csv(out / name), pd.read_csv(tmp_path / name)
+        assert set(again["actuator"]) == {"EMB"}, name
+        pd.testing.assert_frame_equal(first[first["actuator"] == "EMB"].reset_index(drop=True), again)
+    pd.testing.assert_frame_equal(pd.read_csv(out / "pareto_EMB.csv"), pd.read_csv(tmp_path / "pareto_EMB.csv"))
 
 
 def test_a_resumed_run_reruns_nothing_and_ends_the_same(first_run, tmp_path):
