@@ -87,6 +87,17 @@ def test_controller_fmus_build_and_validate(controllers):
     assert motor["compensate_friction"].type == "Boolean"
 
 
+def test_array_sizes_are_constants_not_tunable_parameters(controllers):
+    """The controllers' orders (n_force, n_speed, n_current) fix their matrices' sizes when the FMU is
+    built: setting one afterwards would change nothing, so they are constants, and FMI tools refuse to
+    set them; the matrices they size stay tunable."""
+    for name, orders in (("EHBController", ("n_force",)), ("MotorController", ("n_current", "n_speed", "n_force"))):
+        variables = {v.name: v for v in read_model_description(str(controllers[name])).modelVariables}
+        for order in orders:
+            assert (variables[order].causality, variables[order].variability) == ("local", "constant"), (name, order)
+        assert (variables["A_force[1,1]"].causality, variables["A_force[1,1]"].variability) == ("parameter", "fixed")
+
+
 @pytest.mark.parametrize("model, text", [
     ("ReadsCurrent", ["FmuDiscrete.ReadsCurrent", "package.mo:", "the update of 'x' reads u at the event",
                       "through pre()"]),

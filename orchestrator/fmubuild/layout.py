@@ -118,7 +118,9 @@ def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
         return slot
 
     # A parameter that no equation, binding or start value uses was consumed by flattening
-    # (an array size, say): changing it would change nothing, so it is exposed as a constant.
+    # (an array size, say): changing it would change nothing, so it is exposed as a constant. A
+    # parameter read only by such parameters' bindings (n_force in `force(n = n_force)`) is consumed
+    # too, so the bindings count only once their own variable is used (a fixpoint below).
     used: set[sympy.Symbol] = set().union(*(e.residual.free_symbols for e in model.equations),
                                           *(u.expression.free_symbols for u in model.updates),
                                           *(e.residual.free_symbols for e in model.initial_equations),
@@ -129,10 +131,17 @@ def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
                                             for r in b.reinits),
                                           *(a.condition.free_symbols for a in model.assertions),
                                           *(s.start.free_symbols | s.interval.free_symbols for s in model.samples))
-    for v in variables.values():
-        for expr in (v.binding, v.start):
-            if expr is not None and expr.free_symbols - {v.symbol}:
-                used |= expr.free_symbols
+    parameter_symbols = {v.symbol for v in parameters}
+    pending = list(variables.values())
+    while pending:
+        reached = [v for v in pending if v.symbol not in parameter_symbols or v.symbol in used]
+        if not reached:
+            break
+        pending = [v for v in pending if not (v.symbol not in parameter_symbols or v.symbol in used)]
+        for v in reached:
+            for expr in (v.binding, v.start):
+                if expr is not None and expr.free_symbols - {v.symbol}:
+                    used |= expr.free_symbols
 
     def add_parameter(v: Variable) -> None:
         if v.name in free_parameters:   # fixed=false: computed by the initialization system
