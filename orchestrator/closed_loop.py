@@ -167,10 +167,14 @@ def _motor_step(controllers: list[SampledController], F_ref: float, y: Mapping[s
     return {"V_in": V_in}, {"omega_ref": omega_ref, "I_ref": I_ref}
 
 
-def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float]):
+def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float], hold=None):
+    """Fig. 5's valve loop; ``hold`` (a ``vehicle.abs.ValveHold``, under slip control only) sets the
+    controller's state while the dead band holds the valves closed."""
     (force,) = controllers
     error = F_ref - y["F_cl"]
     u, u_b = force.step(error)
     if abs(error) < EHB_DEADBAND:       # Fig. 5: hold the pressure with both valves closed
+        if hold is not None:
+            force.x = hold.state(y["P_cyl"])
         return {"u_b": 0.0, "u_d": 0.0}, {"u_ctrl": u}
     return {"u_b": u_b, "u_d": 1.0 - u_b}, {"u_ctrl": u}

@@ -209,7 +209,7 @@ def test_slip_loop_never_asks_more_than_the_driver():
     rng = np.random.default_rng(1)
     for k in range(4000):
         driver = 15e3 * min(k / 2000, 1.0)
-        force = loop.step(float(rng.uniform(0.0, 0.4)), driver)
+        force = loop.step(float(rng.uniform(0.0, 0.4)), driver, 27.0 - 26.0 * k / 4000)
         assert 0.0 <= force <= driver
     assert math.isfinite(loop.force)
 
@@ -226,3 +226,24 @@ def test_slip_error_is_the_slip_error_at_the_target_and_friction_below():
         assert (error(target - ds) - error(target)) / ds == pytest.approx(1.0, rel=1e-5)
         assert error(0.0) == pytest.approx(roads.mu(name, target) / slip_control.mu_slope(name, target), rel=1e-12)
         assert error(0.0) > 5 * target
+
+
+@pytest.mark.parametrize("parameter_set_name", ["initial", "paper_nl"])
+def test_valve_hold_duty_balances_the_orifice_flows(parameter_set_name):
+    """ValveHold.duty: at the duty u it returns for a pressure, the build valve (open u, from P_in) and the
+    dump valve (open 1 - u, to the tank) pass the same flow in the plant's orifice law, so closed valves
+    and that duty hold the same pressure; the state it sets is the valve controller's rest at u."""
+    from orchestrator.control.discrete import sampled_controllers
+    from orchestrator.reference import orifice_flow
+    p = parameter_set("EHB", parameter_set_name)
+    (valves,) = sampled_controllers(cascade_design("EHB", p))
+    hold = slip_control.valve_hold(p, valves)
+    for P in (0.0, 1e3, 2e5, 3.39e6, 6e6, 0.999 * p["P_in"], p["P_in"]):
+        u = hold.duty(P)
+        assert 0.0 <= u <= 1.0
+        build = orifice_flow(p["P_in"] - P, u, p["S_b"], p)
+        dump = orifice_flow(P, 1.0 - u, p["S_d"], p)
+        assert build == pytest.approx(dump, rel=1e-12, abs=1e-18), P
+    assert hold.duty(-1e5) == 0.0 and hold.duty(2 * p["P_in"]) == 1.0
+    valves.x = hold.state(3.39e6)
+    assert valves.step(0.0)[0] == pytest.approx(hold.duty(3.39e6), rel=1e-9)

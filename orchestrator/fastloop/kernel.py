@@ -40,7 +40,8 @@ class Problem(ctypes.Structure):
                 ("stop_on", c_int), ("driver_gain", c_double), ("demand", c_double), ("rise_time", c_double),
                 ("v_stop", c_double), ("v_output", c_int), ("slip_output", c_int), ("slip_on", c_int),
                 ("slip_every", c_int), ("slip_target", c_double), ("slip_road", c_double * 3), ("slip_controller", POINTER(c_double)),
-                ("slip_rest", POINTER(c_double))]
+                ("slip_rest", POINTER(c_double)), ("slip_cutoff", c_double), ("slip_low_force", c_double),
+                ("hold_on", c_int), ("hold_valves", c_double * 4), ("hold_rest", POINTER(c_double))]
 
 
 class Outcome(ctypes.Structure):

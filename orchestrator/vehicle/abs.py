@@ -41,6 +41,29 @@ Measured in friction it sees nearly the gain it was designed for.
 The loop (``SlipLoop``): sampled at ``SLIP_RATE``; its output is the clamp-force reference, limited
 to [0, F_driver]: ABS can lower the driver's demand, never raise it. It rests at the driver's force
 until the slip reaches its target and hands back when its output returns to the driver's demand.
+
+The EHB's valve loop under slip control (``ValveHold``). The design above takes the actuator's
+force loop as its linear T_F. The EHB's is not linear where ABS works it: Fig. 5 closes both valves
+while |F_ref - F_cl| < 100 N (``EHB_DEADBAND``), and its controller's output u (the build duty, with
+u_d = 1 - u) is an absolute duty, not a flow. The pressure holds with the valves closed, but u stays
+where the build left it: at full braking on wet asphalt 0.76, where the duty that passes equal
+flows through the two orifices at the held 3.39 MPa is 0.57 (dry: 0.95 against 0.65). When the slip
+loop lowers F_ref out of the dead band, the valves open at that u and fill the cylinder for the
+0.1 s the 2 Hz loop needs to bring u below the hold duty: 12.56 -> 16.18 kN while F_ref fell to
+10.2 kN (wet), 18.4 -> 24.5 kN (dry, where the wheel locked). That is a loop that first moves the
+wrong way, which no linear slip design around T_F allows for. Closed valves amount to the hold duty,
+so under slip control the dead band is treated as the valve loop's limiter and the controller's
+state tracks it (anti-windup): while the valves are closed the state is the controller's rest at
+the hold duty of the measured pressure, and it leaves the dead band from a pressure-neutral command.
+Measured (full braking from 100 km/h): no lock on dry asphalt (was 0.09 s), peak slip 0.10 on wet
+(was 0.60), and the stops are those of a loop that follows its reference. The valves themselves:
+at u near the hold duty Fig. 5 opens both, so while the slip loop modulates, the force following its
+slowly moving reference just outside the dead band, supply flow runs straight to the tank (about
+95 W at 12 kN: 123 J per wet stop against 23 J without ABS). While the slip loop is engaged the
+valve loop's duty u is therefore passed as the same net flow through one valve (``ValveHold.valves``:
+build when u is above the hold duty, dump when below, hold in the dead band, as an ABS modulator's
+inlet and outlet valves): the same pressure dynamics, so the same stop to 1e-7, at 23.2 J. The step
+scenarios (Tables 2-3) and the stops without ABS keep Fig. 5's loop unchanged.
 """
 
 from __future__ import annotations
@@ -56,7 +79,7 @@ from ..control.discrete import SampledController, discretize
 from ..control.rational import Zpk
 from ..control.youla import LoopDesign, LoopSpec, design_loop
 from . import roads
-from .stop import torque_per_force
+from .stop import brake_force_per_deceleration, torque_per_force
 
 SLIP_BANDWIDTH_HZ = 1.0
 """Butterworth cut-off [Hz] of the slip loop: half the actuators' 2 Hz clamp-force loop, which it
@@ -65,9 +88,38 @@ SLIP_FILTER_RATIO = 10.0
 """W = SLIP_FILTER_RATIO omega_n for the slip loop's extra first-order factors."""
 TARGET_FRACTION = 0.97
 """The slip target is where mu reaches this fraction of the road's peak, on the rising side."""
+CUTOFF_TIME = 0.25
+"""Below the speed from which the vehicle, braking at the road's peak friction, would stand within this
+time [s] (``cutoff_speed``: CUTOFF_TIME mu_peak g, 2.87 m/s on dry asphalt, 1.97 wet, 0.47 snow, 0.12
+ice), the slip loop no longer acts on the measured slip. Engaged, it asks from then on for the force
+that brakes at the target slip's friction (``low_speed_force``: the driver's force for a deceleration
+of mu(s*) g), never more than the driver's; not engaged, it passes the driver's force and does not
+engage. Why: 0.25 s is about the time the actuators' 2 Hz clamp-force loops take to reach 90 % of a
+step (0.22-0.27 s for the paper's nonlinear sets), so below this speed no correction of the force
+arrives before the stop is over; beyond the friction peak the wheel's runaway pole grows as 1/v
+(``slip_plant``: 66 rad/s at 2.5 m/s on dry asphalt against the loops' 12.6); and the slip
+1 - omega R / v is measured ever less accurately as v falls (a wheel-speed sensor's pulses thin
+out). Production ABS likewise ends its control a few km/h before standstill, where a wheel that
+locks costs centimetres (v^2 / (2 mu_peak g) = 0.36 m from 2.87 m/s on dry). Scaled with the road,
+the cut-off stays a short, fixed time before the stop: a fixed 2 m/s would end ABS on ice 4 s before
+standstill. The force for mu(s*) g rather than the last one: held at the driver's full demand (the
+road's peak) the wheel runs past the peak and locks near standstill (the EWB from 5 m/s on dry did,
+0.16 s), and a force caught in a dump would coast."""
 SLIP_RATE = 1e3
 """Sample rate [Hz] of the slip controller (1 ms, an ABS controller's usual cycle); the actuator's
 cascade keeps its own 20 kHz."""
+
+
+def cutoff_speed(road: str, vehicle: Mapping[str, float]) -> float:
+    """The vehicle speed [m/s] below which the slip loop no longer modulates: CUTOFF_TIME mu_peak g_n."""
+    return CUTOFF_TIME * roads.peak(road)[1] * vehicle["g_n"]
+
+
+def low_speed_force(cascade: CascadeDesign, vehicle: Mapping[str, float], road: str) -> float:
+    """The clamp force [N] the slip loop asks for below its cut-off: the driver's force for a
+    deceleration of mu(s*) g_n, the target slip's friction (``stop.brake_force_per_deceleration``)."""
+    gain = brake_force_per_deceleration(cascade.actuator, cascade.params, vehicle)
+    return gain * roads.mu(road, slip_target(road)) * vehicle["g_n"]
 
 
 def slip_target(road: str) -> float:
@@ -121,6 +173,10 @@ class SlipDesign:
     speed: float
     """Vehicle speed [m/s] of the linearization."""
     loop: LoopDesign
+    cutoff: float
+    """Vehicle speed [m/s] below which the loop no longer acts on the slip (``cutoff_speed``)."""
+    low_speed_force: float
+    """Clamp force [N] it asks for below the cut-off once engaged (``low_speed_force``)."""
 
 
 def design(cascade: CascadeDesign, vehicle: Mapping[str, float], road: str, speed: float) -> SlipDesign:
@@ -131,7 +187,8 @@ def design(cascade: CascadeDesign, vehicle: Mapping[str, float], road: str, spee
     T_force = force_loop(cascade).T
     k_b = torque_per_force(cascade.actuator, cascade.params, vehicle)
     plant = T_force * slip_plant(vehicle, road, target, speed, k_b)
-    return SlipDesign(road, target, speed, design_loop(plant, slip_spec(T_force)))
+    return SlipDesign(road, target, speed, design_loop(plant, slip_spec(T_force)), cutoff_speed(road, vehicle),
+                      low_speed_force(cascade, vehicle, road))
 
 
 @dataclass(frozen=True)
@@ -174,7 +231,9 @@ class SlipLoop:
     output is F_driver at zero error (``rest``, the integrator's direction), so taking over is
     bumpless. It engages when the slip reaches its target and then sets F_ref = G_c e(s) (``error``),
     limited to [0, F_driver] with the cascades' anti-windup, until its output climbs back to the
-    driver's demand. The reference is never above the driver's current demand.
+    driver's demand. Below ``cutoff`` it no longer acts on the slip: engaged, it asks for
+    ``low_speed_force``; not engaged, it passes the driver's force (CUTOFF_TIME). The reference is
+    never above the driver's current demand.
     """
 
     controller: SampledController
@@ -183,6 +242,10 @@ class SlipLoop:
     """Actuator samples per slip-controller sample."""
     rest: np.ndarray
     """Controller state per newton of output at rest (zero error)."""
+    cutoff: float
+    """Vehicle speed [m/s] below which it no longer acts on the slip."""
+    low_speed_force: float
+    """Force [N] it asks for below ``cutoff`` once engaged."""
     force: float = field(default=0.0, init=False)
     """The force reference [N] the controller last asked for."""
     engaged: bool = field(default=False, init=False)
@@ -192,15 +255,19 @@ class SlipLoop:
         self.controller.reset()
         self.force, self.engaged, self.count = 0.0, False, 0
 
-    def step(self, slip: float, driver_force: float) -> float:
-        """The clamp-force reference [N] for this actuator sample."""
+    def step(self, slip: float, driver_force: float, speed: float) -> float:
+        """The clamp-force reference [N] for this actuator sample at wheel slip ``slip`` [1], the
+        driver's force ``driver_force`` [N] and vehicle speed ``speed`` [m/s]."""
         if self.count % self.every == 0:
-            self.engaged = self.engaged or slip >= self.error.target
+            modulating = speed >= self.cutoff
+            self.engaged = self.engaged or (modulating and slip >= self.error.target)
             c = self.controller
-            if self.engaged:
+            if self.engaged and modulating:
                 c.upper = max(driver_force, 0.0)
                 u, self.force = c.step(self.error(slip))
                 self.engaged = u < c.upper
+            elif self.engaged:
+                self.force = self.low_speed_force
             if not self.engaged:
                 self.force = driver_force
                 c.x = self.rest * driver_force
@@ -229,4 +296,59 @@ def sampled(slip: SlipDesign, actuator_rate: float) -> SlipLoop:
     A, B, C, D = discretize(loop.controller_ss(), SLIP_RATE)
     k_aw = 1.0 / abs(loop.controller(1j * loop.spec.omega_n))
     controller = SampledController("slip", A, B, C, D, 0.0, np.inf, k_aw)
-    return SlipLoop(controller, slip_error(slip.road, slip.target), every, rest_direction(controller.A, controller.C))
+    return SlipLoop(controller, slip_error(slip.road, slip.target), every, rest_direction(controller.A, controller.C),
+                    slip.cutoff, slip.low_speed_force)
+
+
+@dataclass(frozen=True)
+class ValveHold:
+    """The EHB valve loop's state while the dead band holds both valves closed, under slip control
+    (module docstring): the controller's rest at the hold duty of the cylinder pressure."""
+
+    S_b: float
+    """Build valve area [m^2]."""
+    S_d: float
+    """Dump valve area [m^2]."""
+    P_in: float
+    """Supply pressure [Pa]."""
+    dp_smooth: float
+    """The orifices' regularization pressure [Pa] (``reference.orifice_flow``)."""
+    rest: np.ndarray
+    """Valve controller state per unit of duty at rest (``rest_direction``)."""
+
+    def openings(self, P_cyl: float) -> tuple[float, float]:
+        """(build, dump) flow of the fully open valves at ``P_cyl`` [Pa], over C_d sqrt(2 / rho):
+        S_b g(P_in - P) and S_d g(P), g(dp) = dp / (dp^2 + dp_smooth^2)^(1/4) (``reference.orifice_flow``),
+        the pressure taken within [0, P_in], where the two flows can balance."""
+        P = min(max(P_cyl, 0.0), self.P_in)
+        build = self.S_b * (self.P_in - P) / ((self.P_in - P) ** 2 + self.dp_smooth ** 2) ** 0.25
+        return build, self.S_d * P / (P ** 2 + self.dp_smooth ** 2) ** 0.25
+
+    def duty(self, P_cyl: float) -> float:
+        """The build duty u [1] (dump 1 - u) at which build and dump flows cancel at ``P_cyl`` [Pa]:
+        u S_b g(P_in - P) = (1 - u) S_d g(P)."""
+        build, dump = self.openings(P_cyl)
+        return dump / (build + dump)
+
+    def valves(self, u: float, P_cyl: float) -> tuple[float, float]:
+        """(u_b, u_d) [1] that pass the same net flow into the cylinder as Fig. 5's u_b = u, u_d = 1 - u
+        at ``P_cyl`` [Pa], with one valve closed: (u - u_hold)(B_b + B_d) through the build valve when
+        u is above the hold duty, through the dump valve when below (each within [0, 1], reached at
+        u = 1 and u = 0)."""
+        build, dump = self.openings(P_cyl)
+        excess = (u - dump / (build + dump)) * (build + dump)       # net flow, over C_d sqrt(2 / rho)
+        if excess > 0.0:
+            return min(excess / build, 1.0), 0.0
+        if excess < 0.0:
+            return 0.0, min(-excess / dump, 1.0)
+        return 0.0, 0.0
+
+    def state(self, P_cyl: float) -> np.ndarray:
+        """The controller state whose output at zero error is ``duty(P_cyl)``."""
+        return self.rest * self.duty(P_cyl)
+
+
+def valve_hold(params: Mapping[str, float], valve_controller: SampledController) -> ValveHold:
+    """The ``ValveHold`` of an EHB with parameters ``params`` and its sampled valve controller."""
+    return ValveHold(params["S_b"], params["S_d"], params["P_in"], params["dp_smooth"],
+                     rest_direction(valve_controller.A, valve_controller.C))

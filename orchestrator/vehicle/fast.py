@@ -63,6 +63,13 @@ def _stop_problem(setup: StopSetup, rate: float, fmu) -> kernel.Problem:
         problem.slip_road[:] = [loop.error.c1, loop.error.c2, loop.error.c3]
         problem.slip_controller = kernel.doubles(_pack([loop.controller]))
         problem.slip_rest = kernel.doubles(loop.rest)
+        problem.slip_cutoff = loop.cutoff
+        problem.slip_low_force = loop.low_speed_force
+        if setup.actuator == "EHB":
+            hold = slip_control.valve_hold(setup.params, controllers[0])
+            problem.hold_on = 1
+            problem.hold_valves[:] = [hold.S_b, hold.S_d, hold.P_in, hold.dp_smooth]
+            problem.hold_rest = kernel.doubles(hold.rest)
     return problem
 
 

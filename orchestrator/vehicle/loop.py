@@ -96,8 +96,10 @@ class StopControllers:
         self.setup = setup
         self.controllers = sampled_controllers(setup.cascade, rate)
         self.slip_loop = slip_control.sampled(setup.slip, rate) if setup.slip else None
+        self.hold = None
         if setup.actuator == "EHB":
-            self.cascade_step = _ehb_step
+            self.hold = slip_control.valve_hold(setup.params, self.controllers[0]) if self.slip_loop else None
+            self.cascade_step = lambda c, F_ref, y: _ehb_step(c, F_ref, y, self.hold)  # noqa: E731
         else:
             friction, approach = motor_aids(setup.actuator, setup.params)
             self.cascade_step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
@@ -107,9 +109,11 @@ class StopControllers:
         the measurements ``y``."""
         a_demand = self.setup.stop.demand_at(t)
         F_driver = self.setup.driver_gain * a_demand
-        F_ref = self.slip_loop.step(y["slip"], F_driver) if self.slip_loop else F_driver
+        F_ref = self.slip_loop.step(y["slip"], F_driver, y["v"]) if self.slip_loop else F_driver
         with np.errstate(over="ignore", invalid="ignore"):
             inputs, internal = self.cascade_step(self.controllers, F_ref, y)
+        if self.hold and self.slip_loop.engaged and inputs["u_b"] + inputs["u_d"] > 0.0:
+            inputs["u_b"], inputs["u_d"] = self.hold.valves(inputs["u_b"], y["P_cyl"])   # modulating: one valve open
         return (a_demand, F_driver, F_ref), inputs, internal
 
 

@@ -72,6 +72,13 @@ typedef struct {
     double slip_road[3];            /* Burckhardt's c1, c2, c3 of the road: the error below the target */
     const double *slip_controller;  /* n, D, lower, upper, k_aw, A (n x n, row-major), B, C */
     const double *slip_rest;        /* n: the controller's state per newton of output at rest */
+    double slip_cutoff;             /* [m/s]: below this vehicle speed the slip loop no longer acts on the slip */
+    double slip_low_force;          /* [N]: what it asks for below slip_cutoff once engaged */
+    /* Under slip control, the EHB valve loop's state while the dead band holds the valves closed
+     * (vehicle/abs.py ValveHold): the controller's rest at the hold duty of the measured P_cyl. */
+    int hold_on;
+    double hold_valves[4];          /* S_b [m^2], S_d [m^2], P_in [Pa], dp_smooth [Pa] */
+    const double *hold_rest;        /* n: the valve controller's state per unit duty at rest */
 } bbw_problem;
 
 typedef struct {

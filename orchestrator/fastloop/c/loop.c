@@ -98,7 +98,7 @@ static double friction_current(const bbw_problem *p, double error, double force,
     return g / f[5] * clip(error / p->friction_band, -1.0, 1.0);
 }
 
-enum { F_CL = 0, I_M = 3, OMEGA_M = 4 };   /* output order of kernel.h */
+enum { F_CL = 0, P_CYL = 3, I_M = 3, OMEGA_M = 4 };   /* output order of kernel.h (P_CYL: valves) */
 
 typedef struct {
     controller c[BBW_MAX_CONTROLLERS];
@@ -106,7 +106,8 @@ typedef struct {
 } cascade;
 
 /* vehicle/abs.py's SlipLoop: rests at the driver's force until the slip reaches its target, then
- * F_ref = clip(G_c (target - slip), 0, F_driver) until its output climbs back to the driver's. */
+ * F_ref = clip(G_c (target - slip), 0, F_driver) until its output climbs back to the driver's; below
+ * the cut-off speed it asks for the low-speed force (engaged) or passes the driver's. */
 typedef struct {
     controller c;
     double force;                   /* the force reference it last asked for [N] */
@@ -134,14 +135,17 @@ static double slip_error(const bbw_problem *p, double slip)
     return (burckhardt(c, target) - burckhardt(c, slip)) / slope;
 }
 
-static double slip_step(const bbw_problem *p, slip_loop *s, double slip, double driver)
+static double slip_step(const bbw_problem *p, slip_loop *s, double slip, double driver, double speed)
 {
     if (s->count % p->slip_every == 0) {
-        s->engaged = s->engaged || slip >= p->slip_target;
-        if (s->engaged) {
+        int modulating = speed >= p->slip_cutoff;   /* below: the low-speed force, or the driver's */
+        s->engaged = s->engaged || (modulating && slip >= p->slip_target);
+        if (s->engaged && modulating) {
             s->c.upper = 0.0 > driver ? 0.0 : driver;
             double u = controller_step(&s->c, slip_error(p, slip), 0.0, &s->force);
             s->engaged = u < s->c.upper;
+        } else if (s->engaged) {
+            s->force = p->slip_low_force;
         }
         if (!s->engaged) {
             s->force = driver;
@@ -165,7 +169,7 @@ static double stop_reference(const bbw_problem *p, slip_loop *s, double t, const
     }
     d[0] = a;
     d[1] = p->driver_gain * a;
-    return p->slip_on ? slip_step(p, s, y[p->slip_output], d[1]) : d[1];
+    return p->slip_on ? slip_step(p, s, y[p->slip_output], d[1], y[p->v_output]) : d[1];
 }
 
 /* The stop's sizes and slip controller; nonzero when they do not fit. */
@@ -181,18 +185,64 @@ static int stop_setup(const bbw_problem *p, slip_loop *s)
     if (p->slip_on && (p->slip_every < 1 || !unpack_one(p->slip_controller, &s->c))) {
         return 1;
     }
+    if (p->hold_on && (p->kind != BBW_VALVES || !p->hold_rest || p->n_outputs <= P_CYL)) {
+        return 1;
+    }
     return 0;
 }
 
-/* One sample of the controllers: inputs u and internal signals w (omega_ref, I_ref or u_ctrl). */
-static void control(const bbw_problem *p, cascade *k, double F_ref, const double *y, double *u, double *w)
+/* vehicle/abs.py ValveHold.openings: the fully open valves' build and dump flows over C_d sqrt(2 / rho)
+ * at the cylinder pressure P (taken within [0, P_in]). */
+static void valve_openings(const bbw_problem *p, double P, double *build, double *dump)
+{
+    const double *v = p->hold_valves;   /* S_b, S_d, P_in, dp_smooth */
+    P = clip(P, 0.0, v[2]);
+    *build = v[0] * (v[2] - P) / pow(pow(v[2] - P, 2) + pow(v[3], 2), 0.25);
+    *dump = v[1] * P / pow(pow(P, 2) + pow(v[3], 2), 0.25);
+}
+
+/* ValveHold.state: the valve controller at rest at the duty whose build and dump flows cancel at P. */
+static void valve_hold(const bbw_problem *p, controller *c, double P)
+{
+    double build, dump;
+    valve_openings(p, P, &build, &dump);
+    double duty = dump / (build + dump);
+    for (int i = 0; i < c->n; i++) {
+        c->x[i] = p->hold_rest[i] * duty;
+    }
+}
+
+/* ValveHold.valves: Fig. 5's net flow for duty u at P with one valve open, into u[0], u[1]. */
+static void valve_split(const bbw_problem *p, double duty, double P, double *u)
+{
+    double build, dump;
+    valve_openings(p, P, &build, &dump);
+    double excess = (duty - dump / (build + dump)) * (build + dump);
+    u[0] = 0.0;
+    u[1] = 0.0;
+    if (excess > 0.0) {
+        u[0] = fmin(excess / build, 1.0);
+    } else if (excess < 0.0) {
+        u[1] = fmin(-excess / dump, 1.0);
+    }
+}
+
+/* One sample of the controllers: inputs u and internal signals w (omega_ref, I_ref or u_ctrl);
+ * modulating: the slip loop is engaged (the EHB's valves then open one at a time). */
+static void control(const bbw_problem *p, cascade *k, double F_ref, const double *y, double *u, double *w,
+                    int modulating)
 {
     double error = F_ref - y[F_CL], sat;
     if (p->kind == BBW_VALVES) {
         w[0] = controller_step(&k->c[0], error, 0.0, &sat);
         if (fabs(error) < p->deadband) {    /* Fig. 5: hold the pressure with both valves closed */
+            if (p->hold_on) {
+                valve_hold(p, &k->c[0], y[P_CYL]);
+            }
             u[0] = 0.0;
             u[1] = 0.0;
+        } else if (p->hold_on && modulating) {
+            valve_split(p, sat, y[P_CYL], u);
         } else {
             u[0] = sat;
             u[1] = 1.0 - sat;
@@ -296,7 +346,7 @@ int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns,
             break;
         }
         double F_ref = p->stop_on ? stop_reference(p, &sl, t, y, driver) : force_reference(p, t);
-        control(p, &k, F_ref, y, u, w);
+        control(p, &k, F_ref, y, u, w, sl.engaged);
         memcpy(signals, w, sizeof(double) * (size_t)n_internal);
         memcpy(signals + n_internal, u, sizeof(double) * (size_t)p->n_inputs);
         if (!all_finite(signals, n_internal + p->n_inputs)) {
@@ -359,7 +409,7 @@ int bbw_control_sequence(const bbw_problem *p, const double *measured, int n_sam
             return bad;
         }
         double F_ref = p->stop_on ? stop_reference(p, &sl, step * p->h, y, row) : force_reference(p, step * p->h);
-        control(p, &k, F_ref, y, u, w);
+        control(p, &k, F_ref, y, u, w, sl.engaged);
         row += n_driver;
         row[0] = F_ref;
         memcpy(row + 1, u, sizeof(double) * (size_t)p->n_inputs);
