@@ -76,4 +76,5 @@ def test_c_stop_controllers_match_python(actuator):
     if actuator == "EHB":       # and the valves both closed (abs.ValveHold sets the state) and open
         closed = (definition[:, 3] == 0.0) & (definition[:, 4] == 0.0)
         assert 0 < np.sum(closed) < len(closed) // 2
+        assert np.any(closed & np.array(engaged)) and np.any(~closed & np.array(engaged))
 

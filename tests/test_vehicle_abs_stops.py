@@ -33,11 +33,11 @@ the same equations with different state variables (momenta against speeds)."""
 EHB_ROADS = ("dry_asphalt", "wet_asphalt")
 """The EHB's roads here (module docstring)."""
 EHB_OVERSHOOT = 2.2e3
-"""Largest F_cl - F_ref [N] once the slip loop has engaged: ten times the 218 N (dry) and 164 N (wet)
+"""Largest F_cl - F_ref [N] once the slip loop has engaged: ten times the 221 N (dry) and 165 N (wet)
 measured. Without abs.ValveHold the valve loop left the dead band building: 7.2 kN on wet asphalt."""
 EHB_ENERGY_GROWTH = 0.13
 """Energy drawn after the slip loop engaged, over the energy drawn until then: at most this (ten times
-the 1.3 % (dry) and 0.5 % (wet) measured). With Fig. 5's valves (both open at u_b = u, u_d = 1 - u)
+the 1.3 % (dry) and 0.55 % (wet) measured). With Fig. 5's valves (both open at u_b = u, u_d = 1 - u)
 while modulating it was 430 % (wet)."""
 FRICTION_USED = 0.85
 """While the vehicle is faster than 1 m/s and the force has been built (t > 1 s), the tyre's mean

@@ -52,9 +52,12 @@ loop lowers F_ref out of the dead band, the valves open at that u and fill the c
 0.1 s the 2 Hz loop needs to bring u below the hold duty: 12.56 -> 16.18 kN while F_ref fell to
 10.2 kN (wet), 18.4 -> 24.5 kN (dry, where the wheel locked). That is a loop that first moves the
 wrong way, which no linear slip design around T_F allows for. Closed valves amount to the hold duty,
-so under slip control the dead band is treated as the valve loop's limiter and the controller's
-state tracks it (anti-windup): while the valves are closed the state is the controller's rest at
-the hold duty of the measured pressure, and it leaves the dead band from a pressure-neutral command.
+so while the slip loop is engaged the dead band is treated as the valve loop's limiter and the
+controller's state tracks it (anti-windup): while the valves are closed the state is the controller's
+rest at the hold duty of the measured pressure, and it leaves the dead band from a pressure-neutral
+command. (Not before: with Fig. 5's valves, a state reset at every dead-band sample keeps the loop
+chattering at the dead band's edge with both valves open, 87 J instead of 29 J on snow, where the
+slip loop hardly engages.)
 Measured (full braking from 100 km/h): no lock on dry asphalt (was 0.09 s), peak slip 0.10 on wet
 (was 0.60), and the stops are those of a loop that follows its reference. The valves themselves:
 at u near the hold duty Fig. 5 opens both, so while the slip loop modulates, the force following its

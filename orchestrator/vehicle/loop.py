@@ -99,10 +99,14 @@ class StopControllers:
         self.hold = None
         if setup.actuator == "EHB":
             self.hold = slip_control.valve_hold(setup.params, self.controllers[0]) if self.slip_loop else None
-            self.cascade_step = lambda c, F_ref, y: _ehb_step(c, F_ref, y, self.hold)  # noqa: E731
+            self.cascade_step = lambda c, F_ref, y: _ehb_step(c, F_ref, y, self._modulating_hold())  # noqa: E731
         else:
             friction, approach = motor_aids(setup.actuator, setup.params)
             self.cascade_step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
+
+    def _modulating_hold(self) -> slip_control.ValveHold | None:
+        """The EHB's ValveHold while the slip loop is engaged; None otherwise (Fig. 5's valve loop)."""
+        return self.hold if self.hold and self.slip_loop.engaged else None
 
     def step(self, t: float, y: Mapping[str, float]) -> tuple[tuple[float, float, float], dict, dict]:
         """((a_demand [m/s^2], F_driver [N], F_ref [N]), plant inputs, internal signals) at t [s] for
@@ -112,7 +116,7 @@ class StopControllers:
         F_ref = self.slip_loop.step(y["slip"], F_driver, y["v"]) if self.slip_loop else F_driver
         with np.errstate(over="ignore", invalid="ignore"):
             inputs, internal = self.cascade_step(self.controllers, F_ref, y)
-        if self.hold and self.slip_loop.engaged and inputs["u_b"] + inputs["u_d"] > 0.0:
+        if self._modulating_hold() and inputs["u_b"] + inputs["u_d"] > 0.0:
             inputs["u_b"], inputs["u_d"] = self.hold.valves(inputs["u_b"], y["P_cyl"])   # modulating: one valve open
         return (a_demand, F_driver, F_ref), inputs, internal
 

@@ -228,7 +228,8 @@ static void valve_split(const bbw_problem *p, double duty, double P, double *u)
 }
 
 /* One sample of the controllers: inputs u and internal signals w (omega_ref, I_ref or u_ctrl);
- * modulating: the slip loop is engaged (the EHB's valves then open one at a time). */
+ * modulating: the slip loop is engaged (the EHB's valve loop then tracks the hold duty in the dead
+ * band and opens one valve at a time). */
 static void control(const bbw_problem *p, cascade *k, double F_ref, const double *y, double *u, double *w,
                     int modulating)
 {
@@ -236,7 +237,7 @@ static void control(const bbw_problem *p, cascade *k, double F_ref, const double
     if (p->kind == BBW_VALVES) {
         w[0] = controller_step(&k->c[0], error, 0.0, &sat);
         if (fabs(error) < p->deadband) {    /* Fig. 5: hold the pressure with both valves closed */
-            if (p->hold_on) {
+            if (p->hold_on && modulating) {
                 valve_hold(p, &k->c[0], y[P_CYL]);
             }
             u[0] = 0.0;
