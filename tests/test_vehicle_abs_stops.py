@@ -3,8 +3,8 @@
 Heavy runs (every actuator from 100 km/h on every road) are in `make vehicle`; here the paper's
 nonlinear-optimized sets brake as hard as each road allows, from speeds that keep the stops short:
 the EMB and EWB on every road, the EHB on dry and wet asphalt (its corner is the slow one in the
-kernel, 6-8 s of CPU per stop; on snow and ice its force settles below the target slip's, so its
-slip loop never engages there and those stops, in `make vehicle`, cannot tell ABS from none).
+kernel, 6-8 s of CPU per stop; on snow and ice its force settles at or below the target slip's, so
+its slip loop hardly acts there, and those stops, in `make vehicle`, hardly tell ABS from none).
 """
 
 from __future__ import annotations
