@@ -42,8 +42,9 @@ while modulating it was 430 % (wet)."""
 FRICTION_USED = 0.85
 """While the vehicle is faster than 1 m/s and the force has been built (t > 1 s), the tyre's mean
 friction coefficient is at least this fraction of the road's peak: the slip is held near the peak.
-Measured: 0.967-0.972 on dry, wet and snow, 0.93 (EMB) and 0.915 (EWB) on ice (the EWB holds ice's
-slip a little below its 1.1 % target); the slip target itself is at 0.97 of the peak."""
+Measured: 0.967-0.972 on dry, wet and snow (the EHB 0.970 on dry and wet), 0.93 (EMB) and 0.915
+(EWB) on ice (the EWB holds ice's slip a little below its 1.1 % target); the slip target itself is
+at 0.97 of the peak."""
 
 
 @pytest.fixture(scope="module")
