@@ -2,9 +2,10 @@
 
 Heavy runs (every actuator from 100 km/h on every road) are in `make vehicle`; here the paper's
 nonlinear-optimized sets brake as hard as each road allows, from speeds that keep the stops short:
-the EMB and EWB on every road, the EHB on dry and wet asphalt (its corner is the slow one in the
-kernel, 6-8 s of CPU per stop; on snow and ice its force settles at or below the target slip's, so
-its slip loop hardly acts there, and those stops, in `make vehicle`, hardly tell ABS from none).
+every actuator on every road. The EHB's corner is the slow one in the kernel (its four stops here
+take about 23 s); on snow and ice its force settles at or below the target slip's, so its slip loop
+hardly acts there and those stops check only that the wheel does not lock and the tyre works near its
+peak.
 """
 
 from __future__ import annotations
@@ -30,8 +31,9 @@ v 3.0e-5, slip 1.9e-3 while the wheel runs to slip 0.99, x 1.3e-5, E_usage 2.9e-
 and the relative difference of a metric (stopping time 2.1e-5, distance 1.4e-5, energy 2.9e-5, peak
 slip 2.2e-6, locked time one 50 us sample of 0.208 s, 2.4e-4). The FMU and the reference integrate
 the same equations with different state variables (momenta against speeds)."""
-EHB_ROADS = ("dry_asphalt", "wet_asphalt")
-"""The EHB's roads here (module docstring)."""
+EHB_ENGAGES = ("dry_asphalt", "wet_asphalt")
+"""Where the EHB's slip loop takes over from the driver in these stops, so its valve loop is checked
+against the slip loop (on snow and ice its force settles at or below the target slip's)."""
 EHB_OVERSHOOT = 2.2e3
 """Largest F_cl - F_ref [N] once the slip loop has engaged: ten times the 221 N (dry) and 165 N (wet)
 measured. Without abs.ValveHold the valve loop left the dead band building: 7.2 kN on wet asphalt."""
@@ -42,9 +44,10 @@ while modulating it was 430 % (wet)."""
 FRICTION_USED = 0.85
 """While the vehicle is faster than 1 m/s and the force has been built (t > 1 s), the tyre's mean
 friction coefficient is at least this fraction of the road's peak: the slip is held near the peak.
-Measured: 0.967-0.972 on dry, wet and snow (the EHB 0.970 on dry and wet), 0.93 (EMB) and 0.915
-(EWB) on ice (the EWB holds ice's slip a little below its 1.1 % target); the slip target itself is
-at 0.97 of the peak."""
+Measured: 0.967-0.972 on dry, wet and snow (the EHB 0.970 on dry and wet, 0.968 on snow), 0.93 (EMB),
+0.915 (EWB) and 0.870 (EHB) on ice (the EWB holds ice's slip a little below its 1.1 % target; the
+EHB's force stays in its valves' 100 N dead band below the 0.79 kN that ice allows, an eighth of it,
+and its slip at 0.007); the slip target itself is at 0.97 of the peak."""
 
 
 @pytest.fixture(scope="module")
@@ -66,8 +69,6 @@ def test_abs_keeps_the_wheel_from_locking_on_every_road(corner_fmus, actuator):
     p = parameter_set(actuator, "paper_nl")
     used = {}
     for road, v_start in ABS_STOPS.items():
-        if actuator == "EHB" and road not in EHB_ROADS:
-            continue
         run = run_stop(actuator, p, full_braking(road, slip_control=True, v_start=v_start))
         m = run.metrics
         assert m.stopped, (road, m.status)
@@ -76,7 +77,7 @@ def test_abs_keeps_the_wheel_from_locking_on_every_road(corner_fmus, actuator):
                                                  ("time", "v", "slip", "F_ref", "F_driver", "F_cl", "E_usage"))
         built = (t > 1.0) & (v > 1.0)
         used[road] = float(np.mean(roads.mu(road, slip[built]))) / roads.peak(road)[1]
-        if actuator == "EHB":
+        if actuator == "EHB" and road in EHB_ENGAGES:
             engaged = int(np.argmax((F_ref < F_driver) & (t > full_braking(road).rise_time)))
             assert engaged > 0, road
             assert np.max(F_cl[engaged:] - F_ref[engaged:]) <= EHB_OVERSHOOT, road
