@@ -18,8 +18,12 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 # The tests use the FMUs `make fmus` writes (the fast closed loop and the optimization run on them).
+# TEST_WORKERS pytest processes (pytest-xdist), a test file per process at a time (--dist loadfile):
+# a file's fixtures (FMU builds, the reference runs) are made once, in the process that runs it, and
+# the tests that check process-wide state (memory, descriptors, temporary files) keep theirs private.
+TEST_WORKERS ?= 2
 test: $(STAMP) system-packages test-packages fmus
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile
 
 # Debian packages, installed only when missing (CI runs as root on a fresh machine): the mingw-w64
 # cross compiler for the win64 binaries (CVODE is compiled from orchestrator/fmubuild/sundials);

@@ -201,10 +201,12 @@ def _rss_bytes() -> int:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
 
 
-def test_no_memory_growth_and_no_files_over_many_runs(fmus):
+def test_no_memory_growth_and_no_files_over_many_runs(fmus, tmp_path, monkeypatch):
     """300 short runs after a warm-up: RSS grows by allocator noise only (a run's recorded rows
     alone are 72 kB, so keeping them would add 21 MB), one FMU instance serves them all, and no
-    file is left under build/fastloop or in the temporary directory."""
+    file is left under build/fastloop or in the temporary directory (a private one: other test
+    processes share /tmp)."""
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     p = parameter_set("EMB", "initial")
     short = Scenario("short", duration=0.05)
     design = cascade.design("EMB", p)      # python-control's redesign is not under test here
