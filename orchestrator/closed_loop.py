@@ -168,8 +168,9 @@ def _motor_step(controllers: list[SampledController], F_ref: float, y: Mapping[s
 
 
 def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str, float], hold=None):
-    """Fig. 5's valve loop; ``hold`` (a ``vehicle.abs.ValveHold``, under slip control only) sets the
-    controller's state while the dead band holds the valves closed."""
+    """Fig. 5's valve loop; ``hold`` (a ``vehicle.abs.ValveHold``, while a slip loop is engaged only)
+    sets the controller's state while the dead band holds the valves closed, and otherwise passes the
+    duty through one valve at a time."""
     (force,) = controllers
     error = F_ref - y["F_cl"]
     u, u_b = force.step(error)
@@ -177,4 +178,7 @@ def _ehb_step(controllers: list[SampledController], F_ref: float, y: Mapping[str
         if hold is not None:
             force.x = hold.state(y["P_cyl"])
         return {"u_b": 0.0, "u_d": 0.0}, {"u_ctrl": u}
+    if hold is not None:
+        u_b, u_d = hold.valves(u_b, y["P_cyl"])
+        return {"u_b": u_b, "u_d": u_d}, {"u_ctrl": u}
     return {"u_b": u_b, "u_d": 1.0 - u_b}, {"u_ctrl": u}

@@ -116,8 +116,6 @@ class StopControllers:
         F_ref = self.slip_loop.step(y["slip"], F_driver, y["v"]) if self.slip_loop else F_driver
         with np.errstate(over="ignore", invalid="ignore"):
             inputs, internal = self.cascade_step(self.controllers, F_ref, y)
-        if self._modulating_hold() and inputs["u_b"] + inputs["u_d"] > 0.0:
-            inputs["u_b"], inputs["u_d"] = self.hold.valves(inputs["u_b"], y["P_cyl"])   # modulating: one valve open
         return (a_demand, F_driver, F_ref), inputs, internal
 
 
