@@ -26,7 +26,7 @@ test: $(STAMP) system-packages test-packages fmus
 	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile
 
 # Debian packages, installed only when missing (CI runs as root on a fresh machine): the mingw-w64
-# cross compiler for the win64 binaries (CVODE is compiled from orchestrator/fmubuild/sundials);
+# cross compiler for the win64 binaries (CVODE is compiled from modelica_compiler/sundials);
 # for the tests also wine (they run the win64 DLLs) and CMake (they build FMUs from sources/).
 SYSTEM_PACKAGES = $(if $(findstring win64,$(PLATFORMS)),gcc-mingw-w64-x86-64-win32)
 TEST_PACKAGES := wine64 gcc-mingw-w64-x86-64-win32 cmake
@@ -50,7 +50,7 @@ test-packages:
 COMPILER ?= auto
 PLATFORMS ?= linux64,win64
 fmus: $(STAMP) system-packages
-	$(PY) -m orchestrator.fmubuild --compiler $(COMPILER) --platforms $(PLATFORMS)
+	$(PY) -m modelica_compiler --compiler $(COMPILER) --platforms $(PLATFORMS)
 
 # Figures 6 and 8-13 and results/closed_loop.csv for Table 1's parameter sets.
 figures: $(STAMP)
@@ -69,11 +69,11 @@ optimize: fmus
 # energy ranking at vehicle level: results/vehicle.csv, vehicle_ranking.csv, vehicle.md, vehicle_<road>.png.
 # Interrupted runs resume from results/vehicle/cases.jsonl.
 vehicle: fmus
-	$(PY) -m orchestrator.vehicle --output results --workers $(WORKERS)
+	$(PY) -m orchestrator.studies.vehicle --output results --workers $(WORKERS)
 
 # The Modelica library's Icon and Diagram layers as SVG (modelica/BrakeByWire/Resources/Images).
 diagrams: $(STAMP)
-	$(PY) -m orchestrator.diagrams
+	$(PY) -m orchestrator.library.diagrams
 
 # Timings of one nonlinear evaluation per path, side by side, into results/bench.json.
 bench: fmus

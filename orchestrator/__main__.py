@@ -8,16 +8,17 @@ import sys
 from pathlib import Path
 from typing import Callable
 
-from . import ACTUATORS, fastloop
-from .closed_loop import ClosedLoopFailure, run
-from .control.youla import DesignError
-from .fmu_plant import FMUPlant
-from .metrics import metrics
-from .optimization.log import FolderInUse
-from .optimization.parallel import MachineryFailure
-from .outputs import check_output_file
-from .parameters import PARAMETER_SETS, check_values, parameter_set
-from .scenarios import SCENARIOS, scenario
+from orchestrator import ACTUATORS
+from orchestrator.loop import fastloop
+from orchestrator.loop.closed_loop import ClosedLoopFailure, run
+from orchestrator.control.youla import DesignError
+from orchestrator.fmi.plant import FMUPlant
+from orchestrator.loop.metrics import metrics
+from orchestrator.studies.optimization.log import FolderInUse
+from orchestrator.studies.optimization.parallel import MachineryFailure
+from orchestrator.studies.outputs import check_output_file
+from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
+from orchestrator.physics.scenarios import SCENARIOS, scenario
 
 
 PLANTS = {
@@ -116,15 +117,15 @@ def main(argv: list[str] | None = None) -> int:
             simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output, args.plant,
                      show=_print_metrics)
         elif args.command == "optimize":
-            from .optimize import run_optimizations
+            from orchestrator.studies.optimize import run_optimizations
 
             summary = run_optimizations(args.output, quick=args.quick, workers=args.workers,
                                         scheduler=args.scheduler, seed=args.seed,
                                         actuators=tuple(args.actuator or ACTUATORS))
             print(f"optimization finished in {summary['total_wall_s']:.1f} s; see {args.output}/report.md")
         else:
-            from .control.figures import write_bode_figures
-            from .results import write_closed_loop_results
+            from orchestrator.control.figures import write_bode_figures
+            from orchestrator.studies.results import write_closed_loop_results
 
             table = write_closed_loop_results(args.output, workers=args.workers)
             write_bode_figures(args.output)

@@ -7,8 +7,9 @@ import functools
 import numpy as np
 import pandas as pd
 
-from orchestrator import modelica, reference
-from orchestrator.examples import EXAMPLES
+from orchestrator.library import frontend as modelica
+from orchestrator.physics import reference
+from orchestrator.physics.examples import EXAMPLES
 
 
 @functools.cache

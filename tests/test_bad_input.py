@@ -17,9 +17,9 @@ from hypothesis import strategies as st
 
 from orchestrator import ACTUATORS
 from orchestrator.__main__ import simulate
-from orchestrator.closed_loop import WALL_BUDGET, ClosedLoopFailure
+from orchestrator.loop.closed_loop import WALL_BUDGET, ClosedLoopFailure
 from orchestrator.control.youla import DesignError
-from orchestrator.parameters import parameters
+from orchestrator.physics.parameters import parameters
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 TIME_LIMIT = WALL_BUDGET + 60.0

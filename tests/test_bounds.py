@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from orchestrator.bounds import minimum_viscous_energy, motor_angle_for_force
-from orchestrator.paper import paper_energy
-from orchestrator.parameters import parameter_set
+from orchestrator.physics.bounds import minimum_viscous_energy, motor_angle_for_force
+from orchestrator.physics.paper import paper_energy
+from orchestrator.physics.parameters import parameter_set
 
 
 def test_ewb_initial_needs_86_rad_and_33_J_at_least():
@@ -19,9 +19,9 @@ def test_ewb_initial_needs_86_rad_and_33_J_at_least():
 
 
 def test_our_closed_loop_energies_respect_the_bound():
-    from orchestrator.closed_loop import run
-    from orchestrator.metrics import metrics
-    from orchestrator.scenarios import scenario
+    from orchestrator.loop.closed_loop import run
+    from orchestrator.loop.metrics import metrics
+    from orchestrator.physics.scenarios import scenario
 
     p = parameter_set("EMB", "paper_tf")
     m = metrics(run("EMB", p, scenario("step")))

@@ -9,9 +9,9 @@ import pandas as pd
 import pytest
 
 from orchestrator.__main__ import main
-from orchestrator.parameters import parameter_set
-from orchestrator.results import Case, metrics_table, run_cases
-from orchestrator.figures import write_closed_loop_figures
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.studies.results import Case, metrics_table, run_cases
+from orchestrator.studies.figures import write_closed_loop_figures
 
 
 def test_simulate_writes_signals_with_units_and_prints_metrics(tmp_path, capsys):

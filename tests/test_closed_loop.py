@@ -8,12 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from orchestrator import closed_loop
-from orchestrator.closed_loop import ClosedLoopFailure, ReferencePlant, run
+from orchestrator.loop import closed_loop
+from orchestrator.loop.closed_loop import ClosedLoopFailure, ReferencePlant, run
 from orchestrator.control import cascade
-from orchestrator.parameters import parameter_set
-from orchestrator.metrics import metrics
-from orchestrator.scenarios import SCENARIOS, scenario
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.loop.metrics import metrics
+from orchestrator.physics.scenarios import SCENARIOS, scenario
 
 
 @functools.cache

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from orchestrator.closed_loop import ReferencePlant
-from orchestrator.parameters import parameter_set
-from orchestrator.reference import equations
+from orchestrator.loop.closed_loop import ReferencePlant
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.reference import equations
 
 from test_closed_loop import initial_step
 

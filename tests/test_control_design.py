@@ -12,10 +12,10 @@ from orchestrator.control import cascade, plants
 from orchestrator.control.discrete import CONTROL_RATE, discretize
 from orchestrator.control.figures import bode_magnitudes
 from orchestrator.control.rational import Zpk
-from orchestrator.parameters import parameter_set
+from orchestrator.physics.parameters import parameter_set
 from orchestrator.control.youla import DesignError, LoopSpec, design_loop
-from orchestrator.parameters import PARAMETER_SETS
-from orchestrator.reference import equations
+from orchestrator.physics.parameters import PARAMETER_SETS
+from orchestrator.physics.reference import equations
 
 CASES = [(a, s) for a in ("EHB", "EMB", "EWB") for s in PARAMETER_SETS]
 

@@ -18,19 +18,19 @@ import math
 import numpy as np
 import pytest
 
-from orchestrator import closed_loop
-from orchestrator.closed_loop import motor_aids
-from orchestrator.frame import FORCE_LIMIT, measurement_failure, plant_units
+from orchestrator.loop import closed_loop
+from orchestrator.loop.closed_loop import motor_aids
+from orchestrator.loop.frame import FORCE_LIMIT, measurement_failure, plant_units
 from orchestrator.control.cascade import design
 from orchestrator.control.discrete import CONTROL_RATE, sampled_controllers
-from orchestrator.controller_parameters import controller_parameters
-from orchestrator.fastloop import kernel
-from orchestrator.fastloop.loop import control_sequence
-from orchestrator.fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS, ControllerFMU
-from orchestrator.fmu_plant import FMUSlave
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import SCENARIOS
+from orchestrator.fmi.controllers import controller_parameters
+from orchestrator.loop.fastloop import kernel
+from orchestrator.loop.fastloop.loop import control_sequence
+from orchestrator.loop.fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS, ControllerFMU
+from orchestrator.fmi.plant import FMUSlave
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import SCENARIOS
 
 SAMPLES = 3000
 """Samples per sequence (0.15 s at 20 kHz)."""

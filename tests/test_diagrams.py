@@ -8,8 +8,8 @@ import re
 
 import pytest
 
-from orchestrator import diagrams
-from orchestrator.annotations import Record, read_class
+from orchestrator.library import diagrams
+from orchestrator.library.annotations import Record, read_class
 
 CLASSES = diagrams.drawable_classes()
 WITH_DIAGRAM = [c for c in CLASSES if diagrams.has_diagram(c)]

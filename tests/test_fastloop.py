@@ -1,4 +1,4 @@
-"""The fast closed loop (orchestrator.fastloop) against closed_loop.run with the reference plant.
+"""The fast closed loop (orchestrator.loop.fastloop) against closed_loop.run with the reference plant.
 
 The kernel runs the plant FMUs built for this test session (as `make fmus` builds them, into
 pytest's session directory, shared with the other FMU tests). No timing here: the speed is
@@ -18,17 +18,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orchestrator import closed_loop, fastloop
-from orchestrator.closed_loop import ClosedLoopFailure
+from orchestrator.loop import closed_loop, fastloop
+from orchestrator.loop.closed_loop import ClosedLoopFailure
 from orchestrator.control import cascade
-from orchestrator.fastloop import build
-from orchestrator.fastloop import loop as fastloop_loop
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.metrics import metrics
-from orchestrator.optimization.parallel import worker_pool
-from orchestrator.optimize import search_space
-from orchestrator.parameters import PARAMETER_SETS, parameter_set
-from orchestrator.scenarios import SCENARIOS, Scenario
+from orchestrator.loop.fastloop import build
+from orchestrator.loop.fastloop import loop as fastloop_loop
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.loop.metrics import metrics
+from orchestrator.studies.optimization.parallel import worker_pool
+from orchestrator.studies.optimize import search_space
+from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set
+from orchestrator.physics.scenarios import SCENARIOS, Scenario
 
 PAPER_CASES = [(actuator, set_name, scenario_name) for actuator in ("EHB", "EMB", "EWB")
                for set_name in PARAMETER_SETS for scenario_name in ("step", "ramp")]

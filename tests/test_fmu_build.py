@@ -10,17 +10,17 @@ from pathlib import Path
 
 import pytest
 
-from orchestrator.fmubuild.build import Target, build_all, choose_compiler
-from orchestrator.fmubuild.errors import BuildError
-from orchestrator.fmubuild.omc import build_script, build_with_omc, find_omc
-from orchestrator.fmubuild.sources import RUNTIME_SOURCES
+from modelica_compiler.build import Target, build_all, choose_compiler
+from modelica_compiler.errors import BuildError
+from modelica_compiler.omc import build_script, build_with_omc, find_omc
+from modelica_compiler.sources import RUNTIME_SOURCES
 
 MODELS = Path(__file__).parent / "models"
 REPOSITORY = Path(__file__).parents[1]
 
 
 def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "orchestrator.fmubuild", *arguments], cwd=REPOSITORY,
+    return subprocess.run([sys.executable, "-m", "modelica_compiler", *arguments], cwd=REPOSITORY,
                           capture_output=True, text=True, env=env)
 
 

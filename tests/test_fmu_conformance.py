@@ -20,12 +20,12 @@ import scipy.linalg
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from orchestrator.fmubuild.build import Target, build_fmus
-from orchestrator.fmubuild.errors import BuildError
-from orchestrator.fmubuild.frontend import load_flat_model
-from orchestrator.fmubuild.platforms import LINUX64
-from orchestrator.fmubuild.embedded import generate_sources
-from orchestrator.fmubuild.platforms import LINUX64
+from modelica_compiler.build import Target, build_fmus
+from modelica_compiler.errors import BuildError
+from modelica_compiler.frontend import load_flat_model
+from modelica_compiler.platforms import LINUX64
+from modelica_compiler.embedded import generate_sources
+from modelica_compiler.platforms import LINUX64
 
 LIBRARY = Path(__file__).parent / "models" / "conformance" / "Conformance"
 
@@ -145,7 +145,7 @@ def _array_builtins(t: np.ndarray) -> dict[str, np.ndarray]:
     return named
 
 
-# arrays (orchestrator/fmubuild/arrays.py): subscripts, slices, for-equations, der() of arrays,
+# arrays (modelica_compiler/arrays.py): subscripts, slices, for-equations, der() of arrays,
 # whole-array equations, the array built-ins, component arrays connected in for-loops
 ARRAYS: dict[str, tuple[Callable[[np.ndarray], dict[str, np.ndarray]], float]] = {
     # measured (FMPy defaults, output every 0.01 s): ME 2.6e-6, CS 7.3e-8

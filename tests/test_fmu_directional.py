@@ -1,5 +1,5 @@
 """Directional derivatives of the embedded back end's FMUs (fmi2GetDirectionalDerivative, from the
-symbolic Jacobian) against central differences, and in orchestrator.linearize."""
+symbolic Jacobian) against central differences, and in orchestrator.fmi.linearize."""
 from __future__ import annotations
 
 import time
@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
-from orchestrator.linearize import OperatingPoint, linearize
-from orchestrator.parameters import parameter_set
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from orchestrator.fmi.linearize import OperatingPoint, linearize
+from orchestrator.physics.parameters import parameter_set
 
 from test_fmu_linearization import F_0, MOTOR_OUTPUTS, OMEGA_0, contact_point
 

@@ -8,10 +8,10 @@ import time
 
 import pytest
 
-from orchestrator import optimize
-from orchestrator.fmu_archive import FMUFileError, check_fmu
-from orchestrator.fmu_plant import FMU_DIRECTORY
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_target
+from orchestrator.studies import optimize
+from orchestrator.fmi.archive import FMUFileError, check_fmu
+from orchestrator.fmi.plant import FMU_DIRECTORY
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_target
 
 DAMAGES = ["truncated", "flipped byte", "foreign under the right name"]
 EMB = next(t for t in ACTUATOR_TARGETS if t.name == "EMB")

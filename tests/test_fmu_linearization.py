@@ -1,7 +1,7 @@
 """The analytic linear plants of control.plants against a numerical linearization of the FMUs.
 
 The FMUs are linearized by central differences of their Model Exchange derivatives
-(orchestrator.linearize) in contact, and compared by the poles (the FMU's zero poles are the
+(orchestrator.fmi.linearize) in contact, and compared by the poles (the FMU's zero poles are the
 energy integrator E_usage, which feeds back into nothing, and, with the bristles off, the LuGre
 state) and by the frequency responses from the input to every measured output.
 
@@ -32,11 +32,10 @@ import control as ct
 import numpy as np
 import pytest
 
-from orchestrator.control.plants import (EHB_U0, ehb_operating_point, ehb_plant, force_per_angle,
-                                         motor_plant)
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.linearize import OperatingPoint, linearize
-from orchestrator.parameters import parameter_set
+from orchestrator.control.plants import EHB_U0, ehb_operating_point, ehb_plant, force_per_angle, motor_plant
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.linearize import OperatingPoint, linearize
+from orchestrator.physics.parameters import parameter_set
 
 FREQUENCIES_HZ = (1.0, 10.0, 100.0, 1e3, 3e3)
 FRICTION_OFF_TOLERANCE = 1e-6

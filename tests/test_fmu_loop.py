@@ -11,7 +11,7 @@ SSP: the exported archive (BrakeByWire.Control.ForceReference as the F_ref sourc
 the SSP 1.0 schemas and runs in libcosim over SSP_HORIZON (FMPy's own fmpy.ssp.simulate_ssp is no
 alternative: it applies only a parameter set passed to it, not the SSD's ParameterBindings).
 libcosim's fixed-step algorithm is Jacobi (outputs are exchanged after all FMUs stepped), so the
-controller's feed-through sees the measurements one sample late (orchestrator/ssp.py); the clamp
+controller's feed-through sees the measurements one sample late (orchestrator/fmi/ssp.py); the clamp
 force and the energy then differ from the all-FMU loop by what that sample costs, which depends on
 the actuator. Measured over 2 s (F_cl / E_usage as fractions of peak): EHB step 9.6e-4 / 5.7e-4,
 EHB ramp 1.3e-4 / 1.3e-4, EMB step 4.0e-7 / 6.8e-7, EMB ramp 3.9e-7 / 9.2e-7, EWB step 2.9e-6 /
@@ -29,11 +29,12 @@ import numpy as np
 import pytest
 from fmpy.ssp.ssd import read_ssd, read_ssv
 
-from orchestrator import closed_loop, fmu_loop, ssp
-from orchestrator.fmu_plant import FMUPlant
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import SCENARIOS, Scenario
+from orchestrator.loop import closed_loop, fmu_loop
+from orchestrator.fmi import ssp
+from orchestrator.fmi.plant import FMUPlant
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import SCENARIOS, Scenario
 
 TOLERANCE = 1e-5
 """Largest deviation of the all-FMU loop from the FMU plant with Python controllers, as a fraction of

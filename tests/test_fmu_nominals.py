@@ -17,11 +17,11 @@ import pandas as pd
 import pytest
 from fmpy import simulate_fmu
 
-from orchestrator import reference
-from orchestrator.examples import EXAMPLES
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.fmubuild.harness import deviations
-from orchestrator.parameters import PARAMETER_SETS, check_values, parameter_set
+from orchestrator.physics import reference
+from orchestrator.physics.examples import EXAMPLES
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from modelica_compiler.harness import deviations
+from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 
 EXAMPLE_OF = {ex.actuator: ex for ex in EXAMPLES.values()}
 # Measured worst deviations / peak (FMPy 0.3.32 ME, CVode at its default tolerance, 1 ms output):

@@ -17,13 +17,13 @@ import functools
 import numpy as np
 import pytest
 
-from orchestrator import closed_loop
-from orchestrator.closed_loop import ClosedLoopRun
-from orchestrator.parameters import parameter_set
-from orchestrator.fmu_plant import FMUPlant, fmu_path
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.scenarios import SCENARIOS
-from orchestrator.stiff import IntegrationError
+from orchestrator.loop import closed_loop
+from orchestrator.loop.closed_loop import ClosedLoopRun
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.fmi.plant import FMUPlant, fmu_path
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.physics.scenarios import SCENARIOS
+from orchestrator.physics.stiff import IntegrationError
 
 from test_closed_loop import initial_step
 

@@ -24,13 +24,13 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from orchestrator.examples import EXAMPLES
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS, build_fmus
-from orchestrator.fmubuild.harness import cosimulate
-from orchestrator.fmubuild.metadata import GENERATION_TIME_PLACEHOLDER
-from orchestrator.fmubuild.platforms import LINUX64, WIN64
-from orchestrator.fmubuild.sources import FMI_HEADERS_DIR
-from orchestrator.parameters import PARAMETER_SETS, parameter_set
+from orchestrator.physics.examples import EXAMPLES
+from modelica_compiler.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS, build_fmus
+from modelica_compiler.harness import cosimulate
+from modelica_compiler.metadata import GENERATION_TIME_PLACEHOLDER
+from modelica_compiler.platforms import LINUX64, WIN64
+from modelica_compiler.sources import FMI_HEADERS_DIR
+from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set
 
 REPOSITORY = Path(__file__).parents[1]
 RUNNER_SOURCE = Path(__file__).parent / "portable" / "cs_runner.c"
@@ -237,7 +237,7 @@ def test_win64_binary_under_wine_gives_the_clamp_force_of_linux64(fmus, runners,
     command, env = wine
     windows = _run([*command, str(runners["win64"]), _windows_path(unpacked / "binaries" / "win64" / f"{plant}.dll"),
                     *arguments], env)
-    # The runner is the master FMPy is in orchestrator.fmubuild.harness: same inputs, same points.
+    # The runner is the master FMPy is in modelica_compiler.harness: same inputs, same points.
     fmpy_run = cosimulate(fmu, EXAMPLE_OF[plant].inputs, STOP_TIME, STEP, outputs=["F_cl"])
     assert np.array_equal(linux[:, 0], fmpy_run["time"].to_numpy())
     assert np.max(np.abs(linux[:, 1] - fmpy_run["F_cl"].to_numpy())) == 0.0
@@ -291,7 +291,7 @@ def test_a_build_from_sources_gives_the_shipped_results(fmus, plant, builder, tm
 # ------------------------------------------------------------------------------------------ choices
 
 def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "orchestrator.fmubuild", *arguments], cwd=REPOSITORY,
+    return subprocess.run([sys.executable, "-m", "modelica_compiler", *arguments], cwd=REPOSITORY,
                           capture_output=True, text=True, env=env)
 
 

@@ -10,9 +10,9 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.memory import heap_bytes_in_use, resident_bytes
-from orchestrator.parameters import parameter_set
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.bench.memory import heap_bytes_in_use, resident_bytes
+from orchestrator.physics.parameters import parameter_set
 
 CYCLES = 10_000
 WARM_UP_CYCLES = 500

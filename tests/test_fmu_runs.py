@@ -16,12 +16,12 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from orchestrator import reference
-from orchestrator.examples import EXAMPLES
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
-from orchestrator.fmubuild.harness import cosimulate, deviations
-from orchestrator.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
-from orchestrator.signals import StepInputs
+from orchestrator.physics import reference
+from orchestrator.physics.examples import EXAMPLES
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from modelica_compiler.harness import cosimulate, deviations
+from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
+from orchestrator.physics.signals import StepInputs
 
 TEST_LIBRARY = Path(__file__).parent / "models" / "fmu_tests" / "FmuTests"
 TEST_TARGETS = (Target("MassSpringDamper", "FmuTests.MassSpringDamper"),

@@ -6,8 +6,8 @@ import re
 
 import pytest
 
-from orchestrator.fmubuild.errors import BuildError
-from orchestrator.fmubuild.units import base_unit
+from modelica_compiler.errors import BuildError
+from modelica_compiler.units import base_unit
 
 
 @pytest.mark.parametrize("text, factor, exponents", [

@@ -15,8 +15,8 @@ CHECKOUT = Path(__file__).resolve().parents[1]
 PROBE = """
 import json, orchestrator, orchestrator.paths as paths
 from orchestrator import fastloop, modelica
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import Scenario
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import Scenario
 run = fastloop.run("EMB", parameter_set("EMB", "initial"), Scenario("short", duration=0.01))
 print(json.dumps({"package": orchestrator.__file__, "modelica": str(paths.MODELICA_DIRECTORY),
                   "fmus": str(paths.FMU_DIRECTORY), "classes": len(modelica.list_classes()),

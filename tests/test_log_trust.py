@@ -10,11 +10,11 @@ import time
 
 import pytest
 
-from orchestrator.optimization.log import (EvaluationLog, FolderInUse, LogMismatch, LogRecordWarning,
-                                           folder_lock)
-from orchestrator.optimization.parallel import MachineryFailure
-from orchestrator.optimization.search import Problem, SearchSettings, optimize
-from orchestrator.optimization.space import ParameterSpace
+from orchestrator.studies.optimization.log import (
+    EvaluationLog, FolderInUse, LogMismatch, LogRecordWarning, folder_lock)
+from orchestrator.studies.optimization.parallel import MachineryFailure
+from orchestrator.studies.optimization.search import Problem, SearchSettings, optimize
+from orchestrator.studies.optimization.space import ParameterSpace
 
 import optimization_objectives as objectives
 
@@ -71,7 +71,7 @@ def test_edited_and_foreign_records_are_named_and_evaluated_again(tmp_path, fres
     moved["params"]["x"] += 1e-3                        # values that are not those of its point
     foreign = json.loads(lines[7])
     foreign["problem"] = "other"                        # another search's record, re-checksummed
-    from orchestrator.optimization.log import checksum
+    from orchestrator.studies.optimization.log import checksum
     foreign["checksum"] = checksum(foreign)
     moved["checksum"] = checksum(moved)
     lines[3], lines[5] = json.dumps(edited), json.dumps(moved)
@@ -110,7 +110,7 @@ def test_machinery_that_keeps_failing_stops_the_run_and_resume_evaluates_again(t
 
 def test_a_second_run_in_a_folder_fails_at_once_naming_the_holder(tmp_path):
     holder = subprocess.Popen([sys.executable, "-c", (
-        "import sys, time; from orchestrator.optimization.log import folder_lock\n"
+        "import sys, time; from orchestrator.studies.optimization.log import folder_lock\n"
         f"with folder_lock({str(tmp_path)!r}, '.log.jsonl.lock'):\n"
         "    print('locked', flush=True); time.sleep(60)\n")], stdout=subprocess.PIPE, text=True)
     try:

@@ -8,9 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from orchestrator.closed_loop import ClosedLoopRun
-from orchestrator.metrics import metrics
-from orchestrator.scenarios import SCENARIOS, scenario
+from orchestrator.loop.closed_loop import ClosedLoopRun
+from orchestrator.loop.metrics import metrics
+from orchestrator.physics.scenarios import SCENARIOS, scenario
 
 
 def _run(F, V, I, P=None, E=None):

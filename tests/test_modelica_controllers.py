@@ -3,7 +3,7 @@
 The recorded closed-loop run of an initial set (test_closed_loop.initial_step, reference plant)
 gives the controllers' inputs at every sample (F_ref, F_cl, omega_m, I_m) and their outputs
 (V_in, omega_ref, I_ref; or u_b, u_d, u_ctrl). A wrapper model replays the inputs into the
-Modelica controller, parameterized by orchestrator.controller_parameters, and rumoca simulates it.
+Modelica controller, parameterized by orchestrator.fmi.controllers, and rumoca simulates it.
 
 Timing. The controller updates its state at t_k = k Ts from the values held over [t_(k-1), t_k)
 (pre()). The replayed input k is held over [(k + 1/2) Ts, (k + 3/2) Ts), so the update at t_(k+1)
@@ -21,9 +21,9 @@ import pytest
 import rumoca
 
 from orchestrator.control.discrete import SampledController
-from orchestrator.controller_parameters import CONTROLLER_CLASSES, ORDERS, padded_matrices, controller_parameters
-from orchestrator.modelica import MODELICA_ROOT
-from orchestrator.parameters import parameter_set
+from orchestrator.fmi.controllers import CONTROLLER_CLASSES, ORDERS, padded_matrices, controller_parameters
+from orchestrator.library.frontend import MODELICA_ROOT
+from orchestrator.physics.parameters import parameter_set
 
 from test_closed_loop import initial_step
 

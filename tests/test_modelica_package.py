@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 import rumoca
 
-from orchestrator import modelica
-from orchestrator.parameters import parameters
+from orchestrator.library import frontend as modelica
+from orchestrator.physics.parameters import parameters
 
 ROOT = modelica.MODELICA_ROOT
 CLASSES = modelica.list_classes()

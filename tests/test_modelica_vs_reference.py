@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from orchestrator.examples import EXAMPLES
-from orchestrator.reference import equations
+from orchestrator.physics.examples import EXAMPLES
+from orchestrator.physics.reference import equations
 
 from conftest import reference_run, rumoca_run
 

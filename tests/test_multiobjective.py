@@ -8,12 +8,13 @@ import json
 import numpy as np
 import pytest
 
-from orchestrator.objectives import objective
-from orchestrator.optimization.log import EvaluationLog
-from orchestrator.optimization.multiobjective import MOProblem, MOSettings, hypervolume, non_dominated, search
-from orchestrator.optimization.space import ParameterSpace
-from orchestrator.optimize import search_space
-from orchestrator.pareto import pareto_problem, seeded_sets
+from orchestrator.studies.objectives import objective
+from orchestrator.studies.optimization.log import EvaluationLog
+from orchestrator.studies.optimization.multiobjective import (
+    MOProblem, MOSettings, hypervolume, non_dominated, search)
+from orchestrator.studies.optimization.space import ParameterSpace
+from orchestrator.studies.optimize import search_space
+from orchestrator.studies.pareto import pareto_problem, seeded_sets
 
 import optimization_objectives as objectives
 from runs import kill_when_logged, on_every_back_end
@@ -99,7 +100,7 @@ def test_a_killed_actuator_run_resumes_to_the_same_front(emb_reference, tmp_path
     reference, _ = emb_reference
     log = tmp_path / "EMB_pareto.jsonl"
     kill_when_logged("from test_multiobjective import small_emb_problem, SMALL\n"
-                     "from orchestrator.optimization.multiobjective import search\n"
+                     "from orchestrator.studies.optimization.multiobjective import search\n"
                      "problem, seeded = small_emb_problem()\n"
                      f"search(problem, {str(log)!r}, SMALL, seeded=seeded, progress=False)\n", log, 11)
     done_before = len(EvaluationLog(log))

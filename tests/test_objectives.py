@@ -8,12 +8,13 @@ import pytest
 from scipy.integrate import trapezoid
 from scipy.optimize import brentq
 
-from orchestrator import ACTUATORS, fastloop
+from orchestrator import ACTUATORS
+from orchestrator.loop import fastloop
 from orchestrator.control.cascade import design
-from orchestrator.objectives import (NonlinearWeights, TFWeights, band_pass, force_plant_tf, h2_norm,
-                                     magnitude_bandwidth, objective, tf_terms)
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import SCENARIOS
+from orchestrator.studies.objectives import (
+    NonlinearWeights, TFWeights, band_pass, force_plant_tf, h2_norm, magnitude_bandwidth, objective, tf_terms)
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import SCENARIOS
 
 
 def youla_h2_by_integral(actuator: str, p) -> float:
@@ -86,7 +87,7 @@ def test_unknown_objective_is_named():
 
 
 def independent_nonlinear_terms(run) -> dict[str, float]:
-    """Eq 26's raw terms from a run's recorded frame, computed here (not by orchestrator.metrics)."""
+    """Eq 26's raw terms from a run's recorded frame, computed here (not by orchestrator.loop.metrics)."""
     f = run.frame
     t, F, P = f["time [s]"].to_numpy(), f["F_cl [N]"].to_numpy(), f["P_usage [W]"].to_numpy()
     target = run.scenario.target

@@ -7,9 +7,9 @@ import os
 
 import pytest
 
-from orchestrator.optimization.log import EvaluationLog
-from orchestrator.optimization.search import Problem, SearchSettings, optimize
-from orchestrator.optimization.space import ParameterSpace
+from orchestrator.studies.optimization.log import EvaluationLog
+from orchestrator.studies.optimization.search import Problem, SearchSettings, optimize
+from orchestrator.studies.optimization.space import ParameterSpace
 
 import optimization_objectives as objectives
 from runs import kill_when_logged, on_every_back_end
@@ -54,7 +54,7 @@ def test_resume_after_a_kill_gives_the_same_result_without_rerunning(tmp_path):
     reference = optimize(bowl(), tmp_path / "full.jsonl", SETTINGS, progress=False)
     log = tmp_path / "killed.jsonl"
     kill_when_logged("from test_optimization_machinery import bowl, SETTINGS\n"
-                     "from orchestrator.optimization.search import optimize\n"
+                     "from orchestrator.studies.optimization.search import optimize\n"
                      f"optimize(bowl(), {str(log)!r}, SETTINGS, progress=False)\n", log, 41)
     done_before = len(EvaluationLog(log))
     assert 40 <= done_before < reference.evaluations, "the run must be interrupted part way"
@@ -89,7 +89,7 @@ def test_failed_evaluations_are_logged_with_reasons_and_the_run_goes_on(tmp_path
 
 def test_a_worker_that_dies_is_replaced_retried_alone_then_logged(tmp_path):
     """A point that kills a fresh worker of its own on every attempt has failed (its design crashes)."""
-    from orchestrator.optimization.parallel import MACHINERY_ATTEMPTS
+    from orchestrator.studies.optimization.parallel import MACHINERY_ATTEMPTS
 
     settings = SearchSettings(seed=3, maxiter=2, popsize=6, polish_evaluations=0)
     result = optimize(bowl(objectives.bowl_that_kills_its_worker), tmp_path / "log.jsonl", settings,
@@ -107,8 +107,8 @@ def test_every_back_end_evaluates_on_one_native_thread(monkeypatch):
     from distributed import LocalCluster
     from threadpoolctl import threadpool_info
 
-    from orchestrator.optimization.parallel import (NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend,
-                                                    SerialBackend)
+    from orchestrator.studies.optimization.parallel import (
+        NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend, SerialBackend)
 
     def native_threads(backend) -> set[int]:
         jobs = [(k, {"x": 0.1 * k, "y": 1e-3}) for k in range(4)]

@@ -10,9 +10,9 @@ import shutil
 import pandas as pd
 import pytest
 
-from orchestrator.objectives import objective
-from orchestrator.optimize import run_optimizations
-from orchestrator.parameters import parameter_set
+from orchestrator.studies.objectives import objective
+from orchestrator.studies.optimize import run_optimizations
+from orchestrator.physics.parameters import parameter_set
 
 from pins.update import OPTIMIZATION_PINS
 

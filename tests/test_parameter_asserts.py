@@ -1,6 +1,6 @@
 """Parameter checks of the Modelica library (assert, as the MSL's Resistor, Limiter and StateSpace):
 a bad value fails at initialization with a message naming the parameter, in the FMUs of the
-embedded back end and in rumoca's simulator; the Table 1 bounds they check are orchestrator.parameters'."""
+embedded back end and in rumoca's simulator; the Table 1 bounds they check are orchestrator.physics.parameters'."""
 
 from __future__ import annotations
 
@@ -13,9 +13,9 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-from orchestrator import modelica
-from orchestrator.fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.parameters import BOUND_SLACK, parameter_set, parameters
+from orchestrator.library import frontend as modelica
+from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.physics.parameters import BOUND_SLACK, parameter_set, parameters
 
 ACTUATORS = ("EHB", "EMB", "EWB")
 

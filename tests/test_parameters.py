@@ -7,7 +7,7 @@ import math
 import pytest
 
 from orchestrator import ACTUATORS
-from orchestrator.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
+from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
 
 
 @pytest.mark.parametrize("actuator", ACTUATORS)

@@ -6,10 +6,11 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from orchestrator.objectives import objective
-from orchestrator.optimization.multiobjective import non_dominated
-from orchestrator.pareto import (OBJECTIVES, REFERENCE_OVERSHOOT_PCT, SETTLING_LIMIT_S, dominance,
-                                 dominance_statement, knee, lowest_energy_settling_by, reference_point)
+from orchestrator.studies.objectives import objective
+from orchestrator.studies.optimization.multiobjective import non_dominated
+from orchestrator.studies.pareto import (
+    OBJECTIVES, REFERENCE_OVERSHOOT_PCT, SETTLING_LIMIT_S, dominance, dominance_statement, knee,
+    lowest_energy_settling_by, reference_point)
 
 
 def front(points, seeded=None) -> pd.DataFrame:

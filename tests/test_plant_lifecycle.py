@@ -10,14 +10,14 @@ from pathlib import Path
 
 import pytest
 
-from orchestrator import fmu_loop
-from orchestrator.closed_loop import run
-from orchestrator.fmu_archive import TEMPORARY_PREFIX, FMUFileError, check_fmu
-from orchestrator.fmu_plant import FMU_DIRECTORY, FMUPlant
-from orchestrator.fmubuild.harness import cosimulate
-from orchestrator.linearize import OperatingPoint, linearize
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import Scenario, scenario
+from orchestrator.loop import fmu_loop
+from orchestrator.loop.closed_loop import run
+from orchestrator.fmi.archive import TEMPORARY_PREFIX, FMUFileError, check_fmu
+from orchestrator.fmi.plant import FMU_DIRECTORY, FMUPlant
+from modelica_compiler.harness import cosimulate
+from orchestrator.fmi.linearize import OperatingPoint, linearize
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import Scenario, scenario
 
 
 @pytest.fixture(autouse=True)
@@ -72,6 +72,6 @@ def test_a_foreign_fmu_is_refused_before_it_runs(tmp_path):
     with pytest.raises(FMUFileError, match=r"EMB.fmu: the FMU is of model BrakeByWire.Actuators.EWB, not "
                                            r"BrakeByWire.Actuators.EMB; `make fmus` rebuilds it"):
         FMUPlant("EMB", fmu=foreign)        # ran the EWB with EMB parameters: 6.33 J without a word
-    from orchestrator import fastloop
+    from orchestrator.loop import fastloop
     with pytest.raises(FMUFileError, match="not BrakeByWire.Actuators.EMB"):
         fastloop.run("EMB", parameter_set("EMB", "initial"), scenario("step"), fmu=foreign)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import cumulative_trapezoid
 
-from orchestrator.examples import EXAMPLES
+from orchestrator.physics.examples import EXAMPLES
 
 from conftest import rumoca_run
 

@@ -8,15 +8,15 @@ import pytest
 
 from fmpy.fmi1 import FMICallException
 
-from orchestrator import fastloop
-from orchestrator.stiff import IntegrationError
-from orchestrator.fmu_plant import FMUPlant
-from orchestrator.optimization.log import EvaluationLog
-from orchestrator.optimization.search import Problem, SearchSettings, optimize
-from orchestrator.optimize import search_space
-from orchestrator.objectives import identity, objective
-from orchestrator.parameters import parameter_set
-from orchestrator.scenarios import scenario
+from orchestrator.loop import fastloop
+from orchestrator.physics.stiff import IntegrationError
+from orchestrator.fmi.plant import FMUPlant
+from orchestrator.studies.optimization.log import EvaluationLog
+from orchestrator.studies.optimization.search import Problem, SearchSettings, optimize
+from orchestrator.studies.optimize import search_space
+from orchestrator.studies.objectives import identity, objective
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import scenario
 
 
 def _in_threads(work, n: int = 2) -> list:

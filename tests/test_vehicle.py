@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
-from orchestrator import modelica
-from orchestrator.parameters import parameters
+from orchestrator.library import frontend as modelica
+from orchestrator.physics.parameters import parameters
 
 
 def test_emb_brakes_the_one_wheel_vehicle():

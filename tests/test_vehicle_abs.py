@@ -13,13 +13,13 @@ import numpy as np
 import pytest
 
 from orchestrator.control.discrete import CONTROL_RATE
-from orchestrator.fastloop import kernel
-from orchestrator.frame import plant_units
-from orchestrator.parameters import parameter_set
-from orchestrator.vehicle import abs as slip_control
-from orchestrator.vehicle.fast import control_sequence, corner_outputs
-from orchestrator.vehicle.loop import StopControllers, prepare
-from orchestrator.vehicle.stop import full_braking
+from orchestrator.loop.fastloop import kernel
+from orchestrator.loop.frame import plant_units
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.control import slip as slip_control
+from orchestrator.loop.fast_stop import control_sequence, corner_outputs
+from orchestrator.loop.stop import StopControllers, prepare
+from orchestrator.physics.stop import full_braking
 
 SAMPLES = 8000
 """0.4 s at 20 kHz: 400 slip-controller samples."""

@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 from orchestrator.control.discrete import CONTROL_RATE
-from orchestrator.parameters import parameter_set
-from orchestrator.vehicle import roads
-from orchestrator.vehicle.stop import full_braking
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics import roads
+from orchestrator.physics.stop import full_braking
 
 ABS_STOPS = {"dry_asphalt": 100 / 3.6, "wet_asphalt": 100 / 3.6, "snow": 30 / 3.6, "ice": 10 / 3.6}
 """Start speed [m/s] of each road's full-braking stop: 100 km/h where the stop is short; lower on snow
@@ -52,7 +52,7 @@ and its slip at 0.007); the slip target itself is at 0.97 of the peak."""
 
 @pytest.fixture(scope="module")
 def corner_fmus():
-    from orchestrator.fmu_plant import FMU_DIRECTORY
+    from orchestrator.fmi.plant import FMU_DIRECTORY
     missing = [a for a in ("EHB", "EMB", "EWB") if not (FMU_DIRECTORY / f"{a}Corner.fmu").is_file()]
     if missing:
         pytest.fail(f"corner FMUs {missing} missing: run `make fmus`")
@@ -64,8 +64,8 @@ def test_abs_keeps_the_wheel_from_locking_on_every_road(corner_fmus, actuator):
     """Full braking (the road's peak deceleration asked for in 0.2 s) with the slip loop: the wheel never
     locks (slip below LOCK_SLIP while v > V_STOP) and the tyre works near its friction peak. The EHB's
     valve loop does not build against the slip loop, nor waste flow while it modulates."""
-    from orchestrator.vehicle.fast import run_stop
-    from orchestrator.vehicle.metrics import column
+    from orchestrator.loop.fast_stop import run_stop
+    from orchestrator.loop.stop_metrics import column
     p = parameter_set(actuator, "paper_nl")
     used = {}
     for road, v_start in ABS_STOPS.items():
@@ -92,10 +92,10 @@ def test_below_the_cut_off_speed_the_slip_loop_asks_a_fixed_force(corner_fmus, a
     slip and asks for abs.low_speed_force. Measured: the EHB and EWB do not lock at all; the EMB's
     2 Hz force loop cannot catch the wheel once it is past the peak at this speed, and it locks from
     2.06 m/s to the end (0.21 s, 0.17 s without the cut-off), below the cut-off."""
-    from orchestrator.vehicle import abs as slip_control
-    from orchestrator.vehicle.fast import run_stop
-    from orchestrator.vehicle.loop import prepare
-    from orchestrator.vehicle.metrics import LOCK_SLIP, column
+    from orchestrator.control import slip as slip_control
+    from orchestrator.loop.fast_stop import run_stop
+    from orchestrator.loop.stop import prepare
+    from orchestrator.loop.stop_metrics import LOCK_SLIP, column
     p = parameter_set(actuator, "paper_nl")
     stop = full_braking("dry_asphalt", slip_control=True, v_start=5.0)
     design = prepare(actuator, p, stop).slip
@@ -112,7 +112,7 @@ def test_below_the_cut_off_speed_the_slip_loop_asks_a_fixed_force(corner_fmus, a
 
 def test_without_abs_the_same_stop_locks(corner_fmus):
     """The check above can fail: with the slip loop off, the wet-asphalt stop locks the EMB's wheel."""
-    from orchestrator.vehicle.fast import run_stop
+    from orchestrator.loop.fast_stop import run_stop
     m = run_stop("EMB", parameter_set("EMB", "paper_nl"), full_braking("wet_asphalt")).metrics
     assert m.stopped and m.locked_time > 0.5, m
 
@@ -123,9 +123,9 @@ def test_compiled_stop_matches_the_python_stop(corner_fmus):
     the slip loop cannot keep the EMB's wheel from locking below 2.06 m/s (the force loop is slower
     than the wheel at this speed), and below the cut-off it asks a fixed force: both loops must say
     so alike."""
-    from orchestrator.vehicle.fast import run_stop as fast_stop
-    from orchestrator.vehicle.loop import run_stop
-    from orchestrator.vehicle.reference import CornerPlant
+    from orchestrator.loop.fast_stop import run_stop as fast_stop
+    from orchestrator.loop.stop import run_stop
+    from orchestrator.physics.corner import CornerPlant
     p = parameter_set("EMB", "paper_nl")
     stop = full_braking("dry_asphalt", slip_control=True, v_start=5.0)
     python = run_stop("EMB", p, stop, lambda a, vp: CornerPlant(a, vp))

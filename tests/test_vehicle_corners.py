@@ -2,7 +2,7 @@
 
 Physics: a locked wheel on dry asphalt stops in v^2 / (2 mu_lock g); the kinetic energy lost is the
 brake work plus the tyre and bearing losses; actuator and vehicle together keep the power balance.
-Numerics: the corner FMUs (`make fmus`) agree with the Python reference (orchestrator.vehicle.reference),
+Numerics: the corner FMUs (`make fmus`) agree with the Python reference (orchestrator.physics.corner),
 the compiled closed loop over a corner FMU with the Python loop over the reference, and the example
 simulated by rumoca with the reference. The EWB's wedge: self-reinforcing while the disc turns forward,
 not at rest, the other way in reverse. Bad input: clear errors.
@@ -17,14 +17,15 @@ import pytest
 from fmpy import read_model_description
 from scipy.integrate import cumulative_trapezoid
 
-from orchestrator import closed_loop, modelica
-from orchestrator.fastloop import loop
-from orchestrator.fmu_plant import FMUSlave, fmu_path
-from orchestrator.parameters import parameter_set
-from orchestrator.reference import equations
-from orchestrator.scenarios import Scenario
-from orchestrator.vehicle import reference as corner
-from orchestrator.vehicle import roads
+from orchestrator.loop import closed_loop
+from orchestrator.library import frontend as modelica
+from orchestrator.loop.fastloop import loop
+from orchestrator.fmi.plant import FMUSlave, fmu_path
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.reference import equations
+from orchestrator.physics.scenarios import Scenario
+from orchestrator.physics import corner
+from orchestrator.physics import roads
 
 from test_parameter_asserts import initialize
 
@@ -293,7 +294,7 @@ def test_bad_input_gets_a_clear_error(capsys):
 @pytest.mark.parametrize("actuator", ["EHB", "EMB", "EWB"])
 def test_corner_fmu_defaults_are_the_python_parameters(actuator):
     """Every parameter of the actuator's and the vehicle's tables is a tunable parameter of the corner
-    FMU with the same default (the Modelica defaults held to orchestrator.parameters)."""
+    FMU with the same default (the Modelica defaults held to orchestrator.physics.parameters)."""
     description = read_model_description(str(fmu_path(f"{actuator}Corner")))
     start = {v.name: float(v.start) for v in description.modelVariables
              if v.causality == "parameter" and v.start is not None}

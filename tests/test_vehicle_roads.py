@@ -1,4 +1,4 @@
-"""Burckhardt's road presets: one definition (orchestrator.vehicle.roads), the Modelica presets and the
+"""Burckhardt's road presets: one definition (orchestrator.physics.roads), the Modelica presets and the
 parameter table held to it, the law's peak and locked-wheel values, and bad input."""
 
 from __future__ import annotations
@@ -9,9 +9,9 @@ import re
 import numpy as np
 import pytest
 
-from orchestrator import modelica
-from orchestrator.parameters import parameters
-from orchestrator.vehicle import roads
+from orchestrator.library import frontend as modelica
+from orchestrator.physics.parameters import parameters
+from orchestrator.physics import roads
 
 MODELICA_NAMES = {"dry_asphalt": "dryAsphalt", "wet_asphalt": "wetAsphalt", "snow": "snow", "ice": "ice"}
 PRESET = re.compile(r"constant\s+BrakeByWire\.Vehicle\.Roads\.Burckhardt\s+(\w+)\s*=\s*"

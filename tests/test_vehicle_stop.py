@@ -12,13 +12,14 @@ import pandas as pd
 import pytest
 
 from orchestrator.control.cascade import design as cascade_design
-from orchestrator.parameters import parameter_set
-from orchestrator.vehicle import abs as slip_control
-from orchestrator.vehicle import roads
-from orchestrator.vehicle.metrics import ideal_stop, stop_metrics
-from orchestrator.vehicle.stop import (V_STOP, Stop, brake_force_per_deceleration, check_stop, full_braking,
-                                       road_limit, time_limit, torque_per_force)
-from orchestrator.vehicle.reference import brake_torque, vehicle_values
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.control import slip as slip_control
+from orchestrator.physics import roads
+from orchestrator.loop.stop_metrics import ideal_stop, stop_metrics
+from orchestrator.physics.stop import (
+    V_STOP, Stop, brake_force_per_deceleration, check_stop, full_braking, road_limit, time_limit,
+    torque_per_force)
+from orchestrator.physics.corner import brake_torque, vehicle_values
 
 G = 9.81
 
@@ -45,7 +46,7 @@ def test_bad_stop_is_refused_naming_what_is_wrong(stop, words):
 
 def test_run_stop_refuses_bad_input_before_building_a_plant():
     """The checks come before the controllers are designed and before any plant exists."""
-    from orchestrator.vehicle.loop import run_stop
+    from orchestrator.loop.stop import run_stop
     built = []
     factory = lambda *args: built.append(args)  # noqa: E731 - records whether the run got that far
     with pytest.raises(ValueError, match="above what wet_asphalt allows"):
@@ -234,7 +235,7 @@ def test_valve_hold_duty_balances_the_orifice_flows(parameter_set_name):
     dump valve (open 1 - u, to the tank) pass the same flow in the plant's orifice law, so closed valves
     and that duty hold the same pressure; the state it sets is the valve controller's rest at u."""
     from orchestrator.control.discrete import sampled_controllers
-    from orchestrator.reference import orifice_flow
+    from orchestrator.physics.reference import orifice_flow
     p = parameter_set("EHB", parameter_set_name)
     (valves,) = sampled_controllers(cascade_design("EHB", p))
     hold = slip_control.valve_hold(p, valves)

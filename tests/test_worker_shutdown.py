@@ -11,7 +11,7 @@ from pathlib import Path
 
 PARENT = """
 import time
-from orchestrator.optimization.parallel import worker_pool
+from orchestrator.studies.optimization.parallel import worker_pool
 pool = worker_pool(2)
 futures = [pool.submit(time.sleep, 120) for _ in range(2)]     # two evaluations that take minutes
 time.sleep(3)

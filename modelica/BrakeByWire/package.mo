@@ -17,7 +17,7 @@ each composed from bond-graph elements and compilable to an FMU on its own;</li>
 Every dissipative element has a <code>lossPower</code> [W]; every storage element an <code>energy</code> [J].</p>
 <p>Parameter defaults are Table 1's initial set; constants the paper leaves out come from
 docs/parameters.md of the repository and the <a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide</a> (the origin is in each parameter's description). The Python package
-<code>orchestrator.parameters</code> holds the same values, and a test checks that the two agree.</p>
+<code>orchestrator.physics.parameters</code> holds the same values, and a test checks that the two agree.</p>
 </html>"),
     Icon(graphics={Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,0}, fillColor={245,245,245}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="BbW", lineColor={0,0,127})}));

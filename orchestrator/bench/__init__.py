@@ -13,10 +13,10 @@ from pathlib import Path
 
 from threadpoolctl import threadpool_limits
 
-from .. import ACTUATORS
-from .soak import soak, soak_in_worker, soak_table
-from .throughput import throughput, throughput_scaling
-from .timing import evaluations, fmus_from_clean, machine, master_loop_profile
+from orchestrator import ACTUATORS
+from orchestrator.bench.soak import soak, soak_in_worker, soak_table
+from orchestrator.bench.throughput import throughput, throughput_scaling
+from orchestrator.bench.timing import evaluations, fmus_from_clean, machine, master_loop_profile
 
 __all__ = ["evaluations", "fmus_from_clean", "machine", "main", "master_loop_profile", "soak", "soak_in_worker",
            "soak_table", "table", "throughput", "throughput_scaling"]

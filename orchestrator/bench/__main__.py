@@ -1,5 +1,5 @@
 """`python -m orchestrator.bench`: see :func:`orchestrator.bench.main`."""
 
-from . import main
+from orchestrator.bench import main
 
 main()

@@ -44,18 +44,18 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
     """``evaluations`` consecutive nonlinear-objective evaluations in this one process, at random
     points of the search space, as a worker runs them (one native thread).
 
-    Memory (:mod:`orchestrator.memory`: resident size, malloc heap in use, live Python objects) is
+    Memory (:mod:`orchestrator.bench.memory`: resident size, malloc heap in use, live Python objects) is
     sampled SOAK_SAMPLES times. Growth is judged over the second half, after warm-up (caches,
     the kernel build, allocator arenas) has settled: a leak grows linearly through it, allocator
     noise does not. Also reported: FMU instances held by the fast path, and every temporary
     directory and file the soak's evaluations left behind (``private_temporary_directory``)."""
     from tqdm.auto import tqdm
 
-    from ..fastloop import loop as fastloop_loop
-    from ..memory import MemorySample, sample
-    from ..objectives import objective
-    from ..optimization.parallel import evaluate_point
-    from ..optimize import search_space
+    from orchestrator.loop.fastloop import loop as fastloop_loop
+    from orchestrator.bench.memory import MemorySample, sample
+    from orchestrator.studies.objectives import objective
+    from orchestrator.studies.optimization.parallel import evaluate_point
+    from orchestrator.studies.optimize import search_space
 
     space = search_space(actuator)
     cost = objective("nonlinear", actuator)
@@ -95,7 +95,7 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
 def soak_in_worker(**settings) -> dict:
     """:func:`soak` in a worker process started as the optimizer's process back end starts them
     (spawned, native threads capped at one)."""
-    from ..optimization.parallel import worker_pool
+    from orchestrator.studies.optimization.parallel import worker_pool
 
     with worker_pool(1) as pool:
         return pool.submit(soak, **settings).result()

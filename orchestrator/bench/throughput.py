@@ -58,9 +58,10 @@ def throughput(actuator: str = "EMB", evaluations_per_batch: int = 32, rounds: i
     which runs in it) spent per evaluation, taken from the cores the workers compute on."""
     from distributed import LocalCluster
 
-    from ..objectives import objective
-    from ..optimization.parallel import NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend, SerialBackend
-    from ..optimize import search_space
+    from orchestrator.studies.objectives import objective
+    from orchestrator.studies.optimization.parallel import (
+        NATIVE_THREAD_VARIABLES, DaskBackend, ProcessBackend, SerialBackend)
+    from orchestrator.studies.optimize import search_space
 
     space = search_space(actuator)
     cost = objective("nonlinear", actuator)

@@ -3,7 +3,7 @@
 An evaluation is what the nonlinear optimization does per candidate: the controller redesign, the
 2 s closed loop on the 10 kN step and the metrics. Four paths:
 
-* ``fast`` (the default): ``orchestrator.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
+* ``fast`` (the default): ``orchestrator.loop.fastloop.run`` (compiled kernel, plant FMU through Model Exchange);
 * ``fmu_python``: ``closed_loop.run`` with ``FMUPlant`` (plant FMU through Co-Simulation, Python master);
 * ``all_fmu``: ``fmu_loop.FMUClosedLoop`` (plant FMU and controller FMU, Python master between them);
 * ``reference``: ``closed_loop.run`` with ``ReferencePlant`` (Python master, numpy SDIRK3).
@@ -28,14 +28,15 @@ from typing import Callable
 import numpy as np
 from threadpoolctl import threadpool_info
 
-from .. import ACTUATORS, closed_loop, fastloop
-from ..control.cascade import design
-from ..fmu_loop import FMUClosedLoop
-from ..fmu_plant import FMUPlant
-from ..control.discrete import sampled_controllers
-from ..metrics import metrics
-from ..parameters import parameter_set
-from ..scenarios import SCENARIOS
+from orchestrator import ACTUATORS
+from orchestrator.loop import closed_loop, fastloop
+from orchestrator.control.cascade import design
+from orchestrator.loop.fmu_loop import FMUClosedLoop
+from orchestrator.fmi.plant import FMUPlant
+from orchestrator.control.discrete import sampled_controllers
+from orchestrator.loop.metrics import metrics
+from orchestrator.physics.parameters import parameter_set
+from orchestrator.physics.scenarios import SCENARIOS
 
 SIGNALS = ("F_cl [N]", "P_usage [W]", "E_usage [J]")
 """Signals whose deviation is reported, as % of the reference's peak |value|."""
@@ -124,7 +125,7 @@ def fmus_from_clean() -> dict:
     """Wall time [s] of building the three actuator FMUs from nothing (what `make fmus` does from clean)."""
     import tempfile
 
-    from ..fmubuild.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+    from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 
     with tempfile.TemporaryDirectory() as directory:
         start = time.perf_counter()

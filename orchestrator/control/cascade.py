@@ -38,11 +38,11 @@ from typing import Mapping
 import control as ct
 import numpy as np
 
-from .. import ACTUATORS
-from ..parameters import check_values
-from . import plants
-from .rational import Zpk, from_ss
-from .youla import DesignError, LoopDesign, LoopSpec, design_loop
+from orchestrator import ACTUATORS
+from orchestrator.physics.parameters import check_values
+from orchestrator.control import plants
+from orchestrator.control.rational import Zpk, from_ss
+from orchestrator.control.youla import DesignError, LoopDesign, LoopSpec, design_loop
 
 HZ = 2 * math.pi
 ZETA = 1 / math.sqrt(2)

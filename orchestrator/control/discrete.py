@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 
-from .cascade import CascadeDesign, LOOP_SIGNALS
+from orchestrator.control.cascade import CascadeDesign, LOOP_SIGNALS
 
 CONTROL_RATE = 20e3
 """Control (and communication) rate [Hz]."""

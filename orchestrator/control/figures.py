@@ -10,9 +10,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .. import ACTUATORS  # noqa: E402
-from ..parameters import PARAMETER_SETS, parameter_set  # noqa: E402
-from .cascade import CascadeDesign, design  # noqa: E402
+from orchestrator import ACTUATORS  # noqa: E402
+from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set  # noqa: E402
+from orchestrator.control.cascade import CascadeDesign, design  # noqa: E402
 
 
 def bode_magnitudes(cascade: CascadeDesign, set_name: str, directory: Path | str = "results") -> Path:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 
-from .rational import Zpk, gain_to_s, monic, roots_to_s
+from orchestrator.control.rational import Zpk, gain_to_s, monic, roots_to_s
 
 LIGHT_DAMPING = 0.3
 """Damping ratio below which a stable plant pole or zero is not cancelled (when near the band).

@@ -28,7 +28,7 @@ CLOSED_LOOP_COLUMNS = ["actuator", "parameter_set", "scenario", "E_usage_J", "ma
 
 def closed_loop_table():
     """The nine sets on both scenarios, through the same code as `make figures` (one process)."""
-    from orchestrator.results import metrics_table, run_cases, table1_cases
+    from orchestrator.studies.results import metrics_table, run_cases, table1_cases
 
     table = metrics_table(run_cases(table1_cases(), workers=1))
     assert (table["status"] == "ok").all(), table
@@ -37,7 +37,7 @@ def closed_loop_table():
 
 def optimization_summary(out_dir: Path, workers: int = 2) -> dict:
     """What the pins hold from a quick run: searches' costs, step-energy ratios, Table 2's rows."""
-    from orchestrator.optimize import run_optimizations
+    from orchestrator.studies.optimize import run_optimizations
 
     summary = run_optimizations(out_dir, quick=True, workers=workers, progress=False)
     return {"searches": {s["problem"]: s["cost"] for s in summary["searches"]},

@@ -6,7 +6,7 @@
  *
  * Each input entry sets Real INPUT_VR to VALUE from TIME [s] on (entries of one input in time
  * order; the last one due is set, once per communication point). At every communication point k*STEP the due inputs are set, Real OUTPUT_VR is
- * printed ("time value", %.17g) and the FMU steps by STEP, as orchestrator.fmubuild.harness does.
+ * printed ("time value", %.17g) and the FMU steps by STEP, as modelica_compiler.harness does.
  * Exit status 1, with the reason on stderr, when a call fails.
  */
 #include <stdarg.h>

@@ -43,7 +43,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
   BrakeByWire.Units.Energy E_stored = drive.E_stored + caliper.energy "Energy held by all storage elements";
 protected
   constant Real boundSlack = 1e-9
-    "Relative slack on Table 1's bounds, that of orchestrator.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
+    "Relative slack on Table 1's bounds, that of orchestrator.physics.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
   // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
   // (with the relative slack boundSlack), the sign of the others.

@@ -8,7 +8,7 @@ equation
   assert(rate >= 0, "ForceReference: the ramp rate must be zero (a step) or positive");
   F_ref = if rate > 0 then min(rate*time, F_target) else F_target;
   annotation (Documentation(info="<html>
-<p><code>orchestrator.scenarios.Scenario.reference</code> as a block (<code>rate = 0</code> for the step, whose
+<p><code>orchestrator.physics.scenarios.Scenario.reference</code> as a block (<code>rate = 0</code> for the step, whose
 rate there is infinite): the signal source of the closed loops exported as SSP.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Line(points={{-80,-60},{0,40},{80,40}}, color={0,0,127}),

@@ -12,6 +12,6 @@ over the step <code>[t_(k-1), t_k)</code>. The outputs <code>u = C x + D e</code
 master sets the new inputs at <code>t_k</code> they are current: the sequence is exactly
 <code>u_k = C x_k + D e_k</code>, <code>x_(k+1) = A x_k + B (e_k + k_aw (u_sat,k - u_k))</code>.</p>
 <p><code>ForceReference</code> is the scenarios' F_ref (step or ramp) as a block, the signal source of the
-closed loops exported as SSP (<code>orchestrator.ssp</code>).</p></html>"),
+closed loops exported as SSP (<code>orchestrator.fmi.ssp</code>).</p></html>"),
     Icon(graphics={Rectangle(extent={{-60,60},{60,-60}}, lineColor={0,0,127}), Text(extent={{-50,40},{50,-40}}, textString="z")}));
 end Control;

@@ -20,6 +20,6 @@ class Parameters "Parameters: values and where they come from"
 <tr><td>b_p, x_0 (EHB)</td><td>2e3, 0.15e-3</td><td>N.s/m, m</td><td>estimates: damping ratio about 0.1, as the EMB</td><td>low</td></tr>
 <tr><td>r_disc</td><td>0.11</td><td>m</td><td>estimate: passenger-car disc</td><td>low</td></tr>
 </table>
-<p>The Python package <code>orchestrator.parameters</code> of the repository holds the same values (a test checks that
+<p>The Python package <code>orchestrator.physics.parameters</code> of the repository holds the same values (a test checks that
 they agree); the repository's <code>docs/parameters.md</code> explains each choice.</p></html>"));
 end Parameters;

@@ -32,7 +32,7 @@ energy.</p>
 <p>c1, c2, c3 of the Burckhardt law; the presets of <a href=\"modelica://BrakeByWire.Vehicle.Roads\">Vehicle.Roads</a>
 (dry and wet asphalt, snow, ice: Burckhardt 1993, as tabulated by Kiencke and Nielsen) are records, used as in
 <a href=\"modelica://BrakeByWire.Examples.EWBCornerOnWetAsphalt\">Examples.EWBCornerOnWetAsphalt</a>. The repository's
-<code>orchestrator.vehicle.roads</code> is their definition and <code>orchestrator.vehicle.reference</code> the Python reference
+<code>orchestrator.physics.roads</code> is their definition and <code>orchestrator.physics.corner</code> the Python reference
 of the corners; the FMUs <code>fmus/EHBCorner.fmu</code>, <code>EMBCorner.fmu</code>, <code>EWBCorner.fmu</code> are built by
 <code>make fmus</code>.</p></html>"));
 end VehicleCorners;

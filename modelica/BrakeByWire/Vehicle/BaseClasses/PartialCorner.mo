@@ -30,7 +30,7 @@ equation
   T_b = car.T_b;
   der(E_brake) = car.P_brake;
   E_tyre = car.E_tyre;
-  annotation (Documentation(info="<html><p>The corner's vehicle parameters (the names of orchestrator.parameters' \"Vehicle\"
+  annotation (Documentation(info="<html><p>The corner's vehicle parameters (the names of orchestrator.physics.parameters' \"Vehicle\"
 table), the <a href=\"modelica://BrakeByWire.Vehicle.QuarterCar\">QuarterCar</a> and the outputs v, omega, slip, x, T_b,
 E_brake, E_tyre. A corner extends an actuator and this class, and bonds its brake to <code>car.hub</code>.</p></html>"),
     Icon(graphics={Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}));

@@ -17,7 +17,7 @@ U. Kiencke and L. Nielsen, <i>Automotive Control Systems</i>, Springer.</p>
 <tr><td>wetAsphalt</td><td>0.857</td><td>33.822</td><td>0.347</td></tr>
 <tr><td>snow</td><td>0.1946</td><td>94.129</td><td>0.0646</td></tr>
 <tr><td>ice</td><td>0.05</td><td>306.39</td><td>0</td></tr></table>
-<p>The Python module orchestrator.vehicle.roads is the definition of these rows; a test holds this package to it.
+<p>The Python module orchestrator.physics.roads is the definition of these rows; a test holds this package to it.
 Use a preset through a record parameter, e.g. <code>parameter Roads.Burckhardt road = Roads.snow</code> and
 <code>c1=road.c1, c2=road.c2, c3=road.c3</code> on a corner or a tyre.</p></html>"),
     Icon(graphics={Line(points={{-80,-40},{80,-40}}, color={0,0,0}, thickness=2),

@@ -1,0 +1,76 @@
+"""The sampled controllers of a design as parameter values of the Modelica controller blocks.
+
+``BrakeByWire.Control.MotorController`` (EMB, EWB) and ``BrakeByWire.Control.EHBController`` hold
+their controllers' matrices as parameters of fixed, maximum orders (ORDERS). A design of lower
+order is padded with zeros: the extra states start at zero, are driven by nothing (zero rows of
+B, zero block of A) and seen by nothing (zero entries of C), so the input-output sequence is the
+same up to the summation order of the longer matrix products (1e-16 relative). ``controller_parameters`` returns the scalar parameter values, named as
+an FMU of those blocks names them (``A_force[i,j]``, 1-based), for one actuator's parameter set.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from orchestrator.loop.closed_loop import motor_aids
+from orchestrator.control.cascade import CascadeDesign, design
+from orchestrator.control.discrete import (
+    CONTACT_FORCE, CONTROL_RATE, CURRENT_LIMIT, EHB_DEADBAND, FRICTION_BAND, VOLTAGE_LIMIT, SampledController,
+    sampled_controllers)
+from orchestrator.physics.parameters import check_values
+
+CONTROLLER_CLASSES = {"EMB": "BrakeByWire.Control.MotorController", "EWB": "BrakeByWire.Control.MotorController",
+                      "EHB": "BrakeByWire.Control.EHBController"}
+"""Modelica class of each actuator's controller."""
+ORDERS = {"current": 2, "speed": 12, "force": 14, "clamp force": 4}
+"""Order of each loop's controller in the Modelica blocks (the padded maximum)."""
+SUFFIX = {"current": "current", "speed": "speed", "force": "force", "clamp force": "force"}
+"""Parameter-name suffix of each loop in the Modelica blocks."""
+
+
+def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: float = CONTROL_RATE,
+                          controller_design: CascadeDesign | None = None,
+                          compensate_friction: bool = True) -> dict[str, float]:
+    """Parameter values of the actuator's controller block for physical parameters ``params``.
+
+    The controllers are those closed_loop.run uses: ``sampled_controllers(design(actuator, p), rate)``
+    unless ``controller_design`` is given. ValueError when a loop's order exceeds ORDERS.
+    """
+    p = check_values(actuator, dict(params))
+    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
+    values: dict[str, float] = {"Ts": 1.0 / rate}
+    for controller in controllers:
+        values |= padded_matrices(controller)
+    if actuator == "EHB":
+        (force,) = controllers
+        values |= {"k_aw_force": float(force.k_aw), "deadband": EHB_DEADBAND}
+        return values
+    current, speed, _ = controllers
+    _, approach = motor_aids(actuator, p)
+    values |= {"k_aw_current": float(current.k_aw), "k_aw_speed": float(speed.k_aw), "V_max": VOLTAGE_LIMIT,
+               "I_max": CURRENT_LIMIT, "band": FRICTION_BAND,
+               "omega_approach": float(approach.omega_approach), "F_contact": CONTACT_FORCE,
+               "approach_on": float(approach.enabled),
+               "compensate_friction": float(compensate_friction)}
+    values |= {name: float(p[name]) for name in ("C", "G", "tau_s", "omega_s", "j", "K_t")}
+    return values
+
+
+def padded_matrices(controller: SampledController) -> dict[str, float]:
+    """A, B, C, D of one loop padded to its ORDERS entry, as scalar parameter values."""
+    order, n = ORDERS[controller.name], controller.A.shape[0]
+    if n > order:
+        raise ValueError(f"the {controller.name} controller has order {n}, more than the {order} of the "
+                         f"Modelica block: raise ORDERS[{controller.name!r}] and the block's default order")
+    A = np.zeros((order, order))
+    A[:n, :n] = controller.A
+    B, C = np.zeros(order), np.zeros(order)
+    B[:n], C[:n] = controller.B, controller.C
+    suffix = SUFFIX[controller.name]
+    values = {f"A_{suffix}[{i + 1},{j + 1}]": float(A[i, j]) for i in range(order) for j in range(order)}
+    values |= {f"B_{suffix}[{i + 1}]": float(B[i]) for i in range(order)}
+    values |= {f"C_{suffix}[{i + 1}]": float(C[i]) for i in range(order)}
+    values[f"D_{suffix}"] = float(controller.D)
+    return values

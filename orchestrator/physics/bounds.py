@@ -1,0 +1,33 @@
+"""Physical lower bounds on the energy of a brake application, to check reported energies against.
+
+To reach a clamp force F the motor must turn through theta(F); viscous friction D_m alone then
+dissipates at least D_m theta^2 / T when the travel takes T seconds (constant speed minimizes the
+integral of D_m omega^2 for a given angle). Copper, Coulomb and LuGre losses only add to it, and the
+spring energy stored in the caliper is not returned within the test, so any reported E_usage below
+this bound contradicts the model equations and parameters it was computed with.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+from orchestrator.physics.parameters import check_values
+
+
+def motor_angle_for_force(actuator: str, params: Mapping[str, float], force: float) -> float:
+    """Motor angle [rad] from rest to clamp force ``force`` [N] (quasi-static, rigid shaft for the EWB)."""
+    if actuator not in ("EMB", "EWB"):
+        raise ValueError(f"the viscous bound applies to the motor-driven EMB and EWB, not {actuator!r}")
+    p = check_values(actuator, dict(params))
+    N = p["N_s"] * p["N_p"]
+    if actuator == "EMB":
+        return (p["x_0"] + force / p["K_cal"]) / N
+    travel = (p["x_0"] + force / p["K_cal"]) / math.tan(p["alpha"])
+    return travel / (N * math.cos(p["alpha"]))
+
+
+def minimum_viscous_energy(actuator: str, params: Mapping[str, float], force: float, duration: float) -> float:
+    """Least energy [J] that D_m dissipates while the motor reaches ``force`` [N] within ``duration`` [s]."""
+    theta = motor_angle_for_force(actuator, params, force)
+    return check_values(actuator, dict(params))["D_m"] * theta**2 / duration
