@@ -50,7 +50,7 @@ test-packages:
 COMPILER ?= auto
 PLATFORMS ?= linux64,win64
 fmus: $(STAMP) system-packages
-	$(PY) -m modelica_compiler --compiler $(COMPILER) --platforms $(PLATFORMS)
+	$(PY) -m orchestrator.fmi.build --compiler $(COMPILER) --platforms $(PLATFORMS)
 
 # Figures 6 and 8-13 and results/closed_loop.csv for Table 1's parameter sets.
 figures: $(STAMP)

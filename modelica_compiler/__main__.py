@@ -1,9 +1,9 @@
-"""Command line: python -m modelica_compiler [--compiler auto|embedded|omc] [--platforms linux64,win64]
-[NAME=Class ...]
+"""Command line: python -m modelica_compiler LIBRARY CLASS [CLASS ...] [--output DIR]
+[--platforms linux64,win64] [--compiler auto|embedded|omc] [--library-path DIR ...]
 
-Without targets it builds the FMUs of ``make fmus``: the actuators, their controllers and the
-reference source. Exit status 1 when any FMU failed to build (the message names the class and, where
-known, the equation), 2 for bad usage.
+LIBRARY is the package directory (holding package.mo); each CLASS is a class of it
+(``MyLibrary.Examples.Model``) or NAME=Class to give the FMU another name. Exit status 1 when any
+FMU failed to build (the message names the class and, where known, the equation), 2 for bad usage.
 """
 from __future__ import annotations
 
@@ -11,49 +11,25 @@ import argparse
 import sys
 from pathlib import Path
 
-from orchestrator.paths import FMU_DIRECTORY
-from modelica_compiler.build import ACTUATOR_LIBRARY, COMPILERS, DEFAULT_TARGETS, Target, build_all
+from modelica_compiler.build import COMPILERS, Target, build_all
 from modelica_compiler.errors import BuildError
 from modelica_compiler.platforms import DEFAULT_PLATFORMS, parse_platforms
+from modelica_compiler.producer import Producer
 
 
-def _target(text: str) -> Target:
-    name, separator, class_name = text.partition("=")
-    if not separator or not name.isidentifier() or not class_name:
-        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=Modelica.Class (e.g. EHB=BrakeByWire.Actuators.EHB)")
+def parse_target(text: str) -> Target:
+    """``NAME=Modelica.Class`` or ``Modelica.Class`` (named by its last identifier) as a Target."""
+    name, separator, class_name = text.rpartition("=")
+    if not separator:
+        name = class_name.rsplit(".", 1)[-1]
+    if not name.isidentifier() or not class_name or not all(part.isidentifier() for part in class_name.split(".")):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a Modelica class name or NAME=Modelica.Class "
+                                         f"(e.g. EHB=BrakeByWire.Actuators.EHB)")
     return Target(name, class_name)
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m modelica_compiler",
-                                     description="Build FMI 2.0 FMUs (Model Exchange and Co-Simulation) "
-                                                 "from Modelica classes.")
-    parser.add_argument("targets", nargs="*", type=_target,
-                        help="NAME=Modelica.Class pairs (default: the actuators, controllers and reference)")
-    parser.add_argument("--compiler", default="auto", choices=COMPILERS,
-                        help="auto: OpenModelica when installed, else the embedded back end")
-    parser.add_argument("--platforms", default=",".join(p.name for p in DEFAULT_PLATFORMS),
-                        help="comma-separated FMI 2.0 platforms of the embedded back end's binaries "
-                             "(linux64, win64; default both)")
-    parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
-                        help="Modelica package directory (holding package.mo)")
-    parser.add_argument("--output", type=Path, default=FMU_DIRECTORY, help="directory for the .fmu files")
-    args = parser.parse_args(argv)
-    if not (args.library / "package.mo").is_file():
-        print(f"error: {args.library} holds no package.mo; pass --library the Modelica package directory",
-              file=sys.stderr)
-        return 2
-    try:
-        platforms = parse_platforms(args.platforms)
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    try:
-        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler,
-                             platforms)
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 1
+def report(outcomes) -> int:
+    """Print one line per outcome (failures with their reason on standard error); the exit status."""
     for outcome in outcomes:
         line = f"{outcome.target.name}: {outcome.status} ({outcome.seconds:.1f} s)"
         if outcome.status == "failed":
@@ -61,6 +37,47 @@ def main(argv: list[str] | None = None) -> int:
         else:
             print(f"{line}{': ' + outcome.detail if outcome.detail else ''}")
     return 1 if any(o.status == "failed" for o in outcomes) else 0
+
+
+def add_build_options(parser: argparse.ArgumentParser, output: Path) -> None:
+    """The options every build command shares: compiler, platforms, output."""
+    parser.add_argument("--compiler", default="auto", choices=COMPILERS,
+                        help="auto: OpenModelica when installed, else the embedded back end")
+    parser.add_argument("--platforms", default=",".join(p.name for p in DEFAULT_PLATFORMS),
+                        help="comma-separated FMI 2.0 platforms of the embedded back end's binaries "
+                             "(linux64, win64; default both)")
+    parser.add_argument("--output", type=Path, default=output, help="directory for the .fmu files")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m modelica_compiler",
+                                     description="Compile Modelica classes to FMI 2.0 FMUs (Model Exchange and "
+                                                 "Co-Simulation).")
+    parser.add_argument("library", type=Path, help="Modelica package directory (holding package.mo)")
+    parser.add_argument("targets", nargs="+", type=parse_target, help="classes to compile (or NAME=Class)")
+    add_build_options(parser, Path("fmus"))
+    parser.add_argument("--library-path", type=Path, action="append", default=[],
+                        help="a directory holding packages the library uses (repeatable)")
+    parser.add_argument("--author", default=Producer.author, help="modelDescription's author")
+    parser.add_argument("--model-version", default=Producer.version, help="modelDescription's version")
+    parser.add_argument("--license", default=Producer.license, help="the model's license (SPDX)")
+    args = parser.parse_args(argv)
+    if not (args.library / "package.mo").is_file():
+        print(f"error: {args.library} holds no package.mo; give the Modelica package directory", file=sys.stderr)
+        return 2
+    try:
+        platforms = parse_platforms(args.platforms)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    producer = Producer(author=args.author, version=args.model_version, license=args.license)
+    try:
+        outcomes = build_all(list(args.targets), args.library, args.output, args.compiler, platforms,
+                             producer=producer, library_path=tuple(args.library_path))
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return report(outcomes)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """The declared attributes of the flat model's variables: honoured, or refused with the declaration.
 
-What the embedded back end does with each attribute (modelica_compiler/README/md lists it):
+What the embedded back end does with each attribute (modelica_compiler/README.md lists it):
 
 * ``start`` and ``fixed`` of a state: ``fixed=true`` makes the start value the initial value;
   otherwise the initialization system determines the state, from its start value only where

@@ -14,16 +14,15 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from orchestrator.paths import MODELICA_DIRECTORY
 from modelica_compiler.embedded import compile_and_pack, generate_sources
 from modelica_compiler.errors import BuildError
 from modelica_compiler.frontend import load_flat_model
 from modelica_compiler.omc import build_with_omc, find_omc
 from modelica_compiler.platforms import DEFAULT_PLATFORMS, Platform, check_toolchains
+from modelica_compiler.producer import DEFAULT_PRODUCER, Producer
 from modelica_compiler.sources import LIBM_DIR, RUNTIME_DIR, SUNDIALS_DIR
 
 BACKEND_DIR = Path(__file__).parent
-REPOSITORY = BACKEND_DIR.parent
 COMPILERS = ("auto", "embedded", "omc")
 
 
@@ -43,29 +42,6 @@ class Outcome:
     status: str
     seconds: float
     detail: str = ""
-
-
-ACTUATOR_LIBRARY = MODELICA_DIRECTORY / "BrakeByWire"
-ACTUATOR_TARGETS = (
-    Target("EHB", "BrakeByWire.Actuators.EHB"),
-    Target("EMB", "BrakeByWire.Actuators.EMB"),
-    Target("EWB", "BrakeByWire.Actuators.EWB"),
-)
-CONTROLLER_TARGETS = (
-    Target("MotorController", "BrakeByWire.Control.MotorController"),   # the EMB's and the EWB's cascade
-    Target("EHBController", "BrakeByWire.Control.EHBController"),
-    Target("ForceReference", "BrakeByWire.Control.ForceReference"),     # F_ref of the scenarios, for SSP
-)
-"""The controllers as FMUs (one per class, their matrices parameters: orchestrator.fmi.controllers)
-and the reference signal source."""
-VEHICLE_TARGETS = (
-    Target("EHBCorner", "BrakeByWire.Vehicle.EHBCorner"),
-    Target("EMBCorner", "BrakeByWire.Vehicle.EMBCorner"),
-    Target("EWBCorner", "BrakeByWire.Vehicle.EWBCorner"),
-)
-"""Each actuator braking the one-wheel vehicle (its inputs, outputs and parameters plus the vehicle's)."""
-DEFAULT_TARGETS = ACTUATOR_TARGETS + CONTROLLER_TARGETS + VEHICLE_TARGETS
-"""What ``make fmus`` builds."""
 
 
 def choose_compiler(requested: str) -> str:
@@ -88,10 +64,10 @@ def _digest(paths: list[Path], extra: str) -> str:
     return hasher.hexdigest()
 
 
-def _input_files(library: Path) -> list[Path]:
-    """Everything a build reads: the Modelica package (and BrakeByWire, which other packages may build
-    on) and the back end's sources."""
-    libraries = {library.resolve(), ACTUATOR_LIBRARY.resolve()}
+def _input_files(library: Path, library_path: tuple[Path, ...]) -> list[Path]:
+    """Everything a build reads: the Modelica package (and those of ``library_path``, which it may
+    build on) and the back end's sources."""
+    libraries = {library.resolve(), *(d.resolve() for d in library_path)}
     modelica = [p for d in sorted(libraries) for p in d.rglob("*") if p.is_file() and p.suffix in (".mo", ".order")]
     backend = [p for p in BACKEND_DIR.rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")]
     return modelica + backend
@@ -111,25 +87,28 @@ def _write_stamp(path: Path, stamp: dict[str, str]) -> None:
     os.replace(partial, path)
 
 
-def _binary_inputs() -> list[Path]:
-    """What goes into an FMU besides the generated sources: runtime, CVODE, packaging, documentation."""
+def _binary_inputs(producer: Producer) -> list[Path]:
+    """What goes into an FMU besides the generated sources: runtime, CVODE, packaging, documentation
+    and the producer's files."""
     packaging = [BACKEND_DIR / name for name in ("package.py", "platforms.py", "sources.py", "documentation.py",
                                                  "metadata.py", "glibc_symbols.h")]
     return ([p for p in RUNTIME_DIR.iterdir() if p.suffix in (".c", ".h")]
             + [p for d in (SUNDIALS_DIR, LIBM_DIR) for p in d.rglob("*") if p.is_file()] + packaging
-            + [REPOSITORY / "orchestrator" / "physics" / "parameters.py", REPOSITORY / "pyproject.toml"])
+            + list(producer.inputs))
 
 
 def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
-                 platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> Outcome:
+                 platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS, *, producer: Producer = DEFAULT_PRODUCER,
+                 library_path: tuple[Path, ...] = ()) -> Outcome:
     """Build one FMU if needed. ``library`` is the package directory (holding package.mo); ``platforms``
-    are the binaries of the embedded back end (OpenModelica chooses its own)."""
+    are the binaries of the embedded back end (OpenModelica chooses its own); ``producer`` says who
+    made it; ``library_path`` holds the directories of the packages it uses."""
     started = time.monotonic()
     destination = output_dir / f"{target.name}.fmu"
     stamp_path = output_dir / ".build" / f"{target.name}.json"
     stamp = _read_stamp(stamp_path)
     platform_names = ",".join(p.name for p in platforms)
-    inputs = _digest(_input_files(library) + _binary_inputs(),
+    inputs = _digest(_input_files(library, library_path) + _binary_inputs(producer),
                      f"{target.class_name}|{compiler}|{platform_names if compiler == 'embedded' else ''}")
     damage = _damage(destination, stamp.get("guid"))
     if damage is None and stamp.get("inputs") == inputs:
@@ -139,9 +118,9 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
         build_with_omc(find_omc(), package_file, target.class_name, destination)
         _write_stamp(stamp_path, {"inputs": inputs, "compiler": compiler, "guid": _guid(destination)})
         return Outcome(target, "built", time.monotonic() - started, _rebuilt("OpenModelica", damage))
-    flat = load_flat_model(package_file, target.class_name, library.parent)
-    model_c, description, n_loops = generate_sources(flat, target.name)
-    generated = _digest(_binary_inputs(), model_c + description.decode() + platform_names)
+    flat = load_flat_model(package_file, target.class_name, library.parent, library_path)
+    model_c, description, n_loops = generate_sources(flat, target.name, producer)
+    generated = _digest(_binary_inputs(producer), model_c + description.decode() + platform_names)
     detail = (f"states {len(flat.states)}, event indicators {len(flat.relations.relations)}, "
               f"algebraic loops {n_loops}")
     guid = _guid(description)
@@ -150,7 +129,7 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
         _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
         return Outcome(target, "unchanged", time.monotonic() - started, detail)
     compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
-                     destination, platforms)
+                     destination, platforms, producer)
     _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
     # Damaged only if the sources did not change (else the old file is simply of the old model).
     return Outcome(target, "built", time.monotonic() - started,
@@ -160,7 +139,7 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
 def _damage(fmu: Path, guid: str | None) -> str | None:
     """Why the FMU file must be rebuilt although its sources did not change: missing, a member
     failing its CRC, or a GUID other than its build's (another model's FMU under this name)."""
-    from orchestrator.fmi.archive import integrity_problem
+    from modelica_compiler.archive import integrity_problem
 
     if not fmu.is_file():
         return "missing"
@@ -185,7 +164,8 @@ def _rebuilt(detail: str, damage: str | None) -> str:
 
 
 def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str,
-              platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> list[Outcome]:
+              platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS, *, producer: Producer = DEFAULT_PRODUCER,
+              library_path: tuple[Path, ...] = ()) -> list[Outcome]:
     """Build every target; a failing one is reported and the others still built. BuildError before any
     work when the compiler or a platform's toolchain is missing."""
     compiler = choose_compiler(requested_compiler)
@@ -195,17 +175,49 @@ def build_all(targets: list[Target], library: Path, output_dir: Path, requested_
     for target in targets:
         started = time.monotonic()
         try:
-            outcomes.append(build_target(target, library, output_dir, compiler, platforms))
+            outcomes.append(build_target(target, library, output_dir, compiler, platforms, producer=producer,
+                                         library_path=library_path))
         except BuildError as error:
             outcomes.append(Outcome(target, "failed", time.monotonic() - started, str(error)))
     return outcomes
 
 
 def build_fmus(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str = "embedded",
-               platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> dict[str, Path]:
+               platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS, *, producer: Producer = DEFAULT_PRODUCER,
+               library_path: tuple[Path, ...] = ()) -> dict[str, Path]:
     """Build every target and return name -> FMU path; BuildError listing every failure."""
-    outcomes = build_all(targets, library, output_dir, requested_compiler, platforms)
+    outcomes = build_all(targets, library, output_dir, requested_compiler, platforms, producer=producer,
+                         library_path=library_path)
     failed = [o.detail for o in outcomes if o.status == "failed"]
     if failed:
         raise BuildError(str(library), "some FMUs failed to build:\n" + "\n".join(failed))
     return {o.target.name: output_dir / f"{o.target.name}.fmu" for o in outcomes}
+
+
+def compile_fmu(library: Path, class_name: str, output_dir: Path, *, name: str | None = None,
+                compiler: str = "auto", platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS,
+                producer: Producer = DEFAULT_PRODUCER, library_path: tuple[Path, ...] = ()) -> Path:
+    """Compile one class of a Modelica library to an FMI 2.0 FMU (Model Exchange and Co-Simulation).
+
+    Parameters
+    ----------
+    library : Path
+        The package directory (holding ``package.mo``).
+    class_name : str
+        The class to compile, e.g. ``"MyLibrary.Examples.Model"``.
+    output_dir : Path
+        Where ``<name>.fmu`` is written (its build stamp goes to ``output_dir/.build``).
+    name : str, optional
+        The FMU's file name and model identifier; the class's last name when not given.
+    compiler, platforms, producer, library_path
+        As for :func:`build_target`.
+
+    Returns
+    -------
+    Path
+        The FMU. Raises BuildError, naming the class and the equation or construct, when it
+        cannot be compiled correctly.
+    """
+    target = Target(name or class_name.rsplit(".", 1)[-1], class_name)
+    return build_fmus([target], Path(library), Path(output_dir), compiler, platforms, producer=producer,
+                      library_path=library_path)[target.name]

@@ -17,7 +17,6 @@ import sympy
 
 from modelica_compiler.attributes import check_attributes
 from modelica_compiler.discrete import DiscreteUpdate, Sample, WhenChain, when_equations
-from orchestrator.paths import MODELICA_DIRECTORY
 from modelica_compiler import arrays
 from modelica_compiler.errors import BuildError
 from modelica_compiler.functions import FlatCalls, FunctionTable
@@ -101,15 +100,17 @@ class FlatModel:
     functions: FunctionTable | None = None  # user-defined functions and algorithm sections (functions.py)
 
 
-def load_flat_model(model_file: Path, class_name: str, library_root: Path) -> FlatModel:
+def load_flat_model(model_file: Path, class_name: str, library_root: Path,
+                    library_path: tuple[Path, ...] = ()) -> FlatModel:
     """Parse and flatten ``class_name`` from ``model_file`` (a .mo file or package.mo).
 
-    library_root: directory that holds the top-level package (rumoca's root for lookups).
+    library_root: directory that holds the top-level package (rumoca's root for lookups);
+    library_path: further directories holding packages it uses (as MODELICAPATH, Modelica 3.6 section 13.3.3).
     Raises BuildError naming the class for Modelica errors and unsupported constructs.
     """
     root, file, library, copy = shield_library(library_root, model_file)
     try:
-        roots = library_roots(library_root, root)
+        roots = library_roots(library_root, root, library_path)
         session = rumoca.Session(roots=[str(r) for r in roots])
         try:
             model = session.load(str(_class_file(file, class_name) if len(roots) > 1 else file), model=class_name)
@@ -170,13 +171,14 @@ def _places_of_quoted_names(message: str, files: list[Path], most: int = 3) -> l
     return places[:most]
 
 
-def library_roots(library_root: Path, root: Path) -> list[Path]:
+def library_roots(library_root: Path, root: Path, library_path: tuple[Path, ...] = ()) -> list[Path]:
     """Where rumoca looks up classes: ``root`` (the library's directory, or its shielded copy), then
-    the one holding BrakeByWire when the library is another (so that other libraries, such as the
-    conformance suite, can build on BrakeByWire's classes)."""
+    each directory of ``library_path`` other than the library's own (so that a library, such as a
+    test suite, can build on another's classes)."""
     roots = [root.resolve()]
-    if library_root.resolve() != MODELICA_DIRECTORY.resolve() and (MODELICA_DIRECTORY / "BrakeByWire").is_dir():
-        roots.append(MODELICA_DIRECTORY.resolve())
+    for directory in library_path:
+        if directory.resolve() != library_root.resolve() and directory.resolve() not in roots and directory.is_dir():
+            roots.append(directory.resolve())
     return roots
 
 

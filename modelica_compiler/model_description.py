@@ -16,6 +16,7 @@ from modelica_compiler.layout import Layout, Slot
 from modelica_compiler.structure import SortedModel
 from modelica_compiler.errors import BuildError
 from modelica_compiler.metadata import attributes as metadata_attributes
+from modelica_compiler.producer import DEFAULT_PRODUCER, Producer
 from modelica_compiler.sources import source_files
 from modelica_compiler.units import BASE_NAMES, base_unit
 
@@ -28,20 +29,24 @@ LOG_CATEGORIES = {
 }
 
 
+TOOL = "modelica_compiler"
+"""The generationTool of every FMU, before the front end's version."""
+
+
 def _number(value: float) -> str:
     return repr(float(value))
 
 
 def model_description_xml(model: FlatModel, layout: Layout, sorted_model: SortedModel,
-                          model_identifier: str, guid: str) -> bytes:
+                          model_identifier: str, guid: str, producer: Producer = DEFAULT_PRODUCER) -> bytes:
     """The complete modelDescription.xml as UTF-8 bytes."""
     root = ET.Element("fmiModelDescription", {
         "fmiVersion": "2.0",
         "modelName": model.class_name,
         "guid": guid,
         "description": model.description or model.class_name,
-        **metadata_attributes(),
-        "generationTool": f"BrakeByWire modelica_compiler (rumoca {rumoca.version()} front end)",
+        **metadata_attributes(producer),
+        "generationTool": f"{TOOL} (rumoca {rumoca.version()} front end)",
         "variableNamingConvention": "structured",
         "numberOfEventIndicators": str(len(model.relations.relations)),
     })

@@ -28,7 +28,7 @@ from orchestrator.loop.fastloop import kernel
 from orchestrator.loop.fastloop.loop import control_sequence
 from orchestrator.loop.fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS, ControllerFMU
 from orchestrator.fmi.plant import FMUSlave
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS
 

@@ -23,7 +23,7 @@ from orchestrator.loop.closed_loop import ClosedLoopFailure
 from orchestrator.control import cascade
 from orchestrator.loop.fastloop import build
 from orchestrator.loop.fastloop import loop as fastloop_loop
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.optimization.parallel import worker_pool
 from orchestrator.studies.optimize import search_space

@@ -10,7 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from modelica_compiler.build import Target, build_all, choose_compiler
+from orchestrator.fmi.build import choose_compiler
+from orchestrator.fmi.build import Target, build_all
 from modelica_compiler.errors import BuildError
 from modelica_compiler.omc import build_script, build_with_omc, find_omc
 from modelica_compiler.sources import RUNTIME_SOURCES
@@ -20,7 +21,7 @@ REPOSITORY = Path(__file__).parents[1]
 
 
 def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "modelica_compiler", *arguments], cwd=REPOSITORY,
+    return subprocess.run([sys.executable, "-m", "orchestrator.fmi.build", *arguments], cwd=REPOSITORY,
                           capture_output=True, text=True, env=env)
 
 

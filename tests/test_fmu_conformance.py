@@ -20,7 +20,7 @@ import scipy.linalg
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from modelica_compiler.build import Target, build_fmus
+from orchestrator.fmi.build import Target, build_fmus
 from modelica_compiler.errors import BuildError
 from modelica_compiler.frontend import load_flat_model
 from modelica_compiler.platforms import LINUX64

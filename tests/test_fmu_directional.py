@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
 from orchestrator.fmi.linearize import OperatingPoint, linearize
 from orchestrator.physics.parameters import parameter_set
 

@@ -16,7 +16,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from modelica_compiler.build import ACTUATOR_LIBRARY, CONTROLLER_TARGETS, Target, build_all, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, CONTROLLER_TARGETS, Target, build_all, build_fmus
 
 LIBRARY = Path(__file__).parent / "models" / "fmu_discrete" / "FmuDiscrete"
 TS, STOP = 0.1, 1.0

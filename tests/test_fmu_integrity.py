@@ -11,7 +11,7 @@ import pytest
 from orchestrator.studies import optimize
 from orchestrator.fmi.archive import FMUFileError, check_fmu
 from orchestrator.fmi.plant import FMU_DIRECTORY
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_target
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_target
 
 DAMAGES = ["truncated", "flipped byte", "foreign under the right name"]
 EMB = next(t for t in ACTUATOR_TARGETS if t.name == "EMB")

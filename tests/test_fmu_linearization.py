@@ -33,7 +33,7 @@ import numpy as np
 import pytest
 
 from orchestrator.control.plants import EHB_U0, ehb_operating_point, ehb_plant, force_per_angle, motor_plant
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.fmi.linearize import OperatingPoint, linearize
 from orchestrator.physics.parameters import parameter_set
 

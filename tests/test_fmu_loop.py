@@ -32,7 +32,7 @@ from fmpy.ssp.ssd import read_ssd, read_ssv
 from orchestrator.loop import closed_loop, fmu_loop
 from orchestrator.fmi import ssp
 from orchestrator.fmi.plant import FMUPlant
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS, Scenario
 

@@ -19,7 +19,7 @@ from fmpy import simulate_fmu
 
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from modelica_compiler.harness import deviations
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 

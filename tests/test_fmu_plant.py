@@ -21,7 +21,7 @@ from orchestrator.loop import closed_loop
 from orchestrator.loop.closed_loop import ClosedLoopRun
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.fmi.plant import FMUPlant, fmu_path
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.physics.scenarios import SCENARIOS
 from orchestrator.physics.stiff import IntegrationError
 

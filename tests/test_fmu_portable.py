@@ -25,7 +25,7 @@ import pytest
 from fmpy import read_model_description
 
 from orchestrator.physics.examples import EXAMPLES
-from modelica_compiler.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS, build_fmus
 from modelica_compiler.harness import cosimulate
 from modelica_compiler.metadata import GENERATION_TIME_PLACEHOLDER
 from modelica_compiler.platforms import LINUX64, WIN64
@@ -291,7 +291,7 @@ def test_a_build_from_sources_gives_the_shipped_results(fmus, plant, builder, tm
 # ------------------------------------------------------------------------------------------ choices
 
 def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "modelica_compiler", *arguments], cwd=REPOSITORY,
+    return subprocess.run([sys.executable, "-m", "orchestrator.fmi.build", *arguments], cwd=REPOSITORY,
                           capture_output=True, text=True, env=env)
 
 

@@ -18,7 +18,7 @@ from fmpy.validation import validate_fmu
 
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
 from modelica_compiler.harness import cosimulate, deviations
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
 from orchestrator.physics.signals import StepInputs

@@ -14,7 +14,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 from orchestrator.library import frontend as modelica
-from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.physics.parameters import BOUND_SLACK, parameter_set, parameters
 
 ACTUATORS = ("EHB", "EMB", "EWB")

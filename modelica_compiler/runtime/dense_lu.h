@@ -1,6 +1,6 @@
-/* Dense LU factorization with partial pivoting of row-major n x n matrices, shared by the generated
- * FMUs' algebraic-loop Newton (loop_solver.c) and the closed-loop kernel's SDIRK
- * (orchestrator/loop/fastloop/c/sdirk/c). Static inline, so each user compiles it into its own
+/* Dense LU factorization with partial pivoting of row-major n x n matrices, used by the generated
+ * FMUs' algebraic-loop Newton (loop_solver.c) and offered to code outside the FMU through
+ * modelica_compiler.RUNTIME_DIR (a project's own integrator, say). Static inline, so each user compiles it into its own
  * translation unit, as when each had its own copy; factor returns 0 if regular, 1 at an exactly
  * zero pivot (a is then only partly factored). */
 #ifndef BBW_DENSE_LU_H

@@ -125,7 +125,7 @@ def fmus_from_clean() -> dict:
     """Wall time [s] of building the three actuator FMUs from nothing (what `make fmus` does from clean)."""
     import tempfile
 
-    from modelica_compiler.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+    from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 
     with tempfile.TemporaryDirectory() as directory:
         start = time.perf_counter()

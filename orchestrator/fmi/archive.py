@@ -9,14 +9,15 @@ contents that ``remove()`` (idempotent) deletes, so an instance leaves nothing b
 
 from __future__ import annotations
 
-import json
 import shutil
 import tempfile
 import zipfile
 from pathlib import Path
 
-from fmpy import extract, read_model_description
+from fmpy import extract
 from fmpy.model_description import ModelDescription
+
+from modelica_compiler.archive import build_stamp_guid, inspect_fmu
 
 ACTUATOR_PACKAGE = "BrakeByWire.Actuators"
 """Modelica package of the actuator classes: the actuator FMUs' modelName is ACTUATOR_PACKAGE.<actuator>."""
@@ -30,37 +31,6 @@ class FMUFileError(ValueError):
 
 def _rebuild(path: Path, problem: str) -> FMUFileError:
     return FMUFileError(f"{path}: {problem}; `make fmus` rebuilds it")
-
-
-def build_stamp_guid(path: Path) -> str | None:
-    """The GUID ``make fmus`` recorded for ``path`` (``<dir>/.build/<stem>.json``), None without a stamp."""
-    try:
-        return json.loads((path.parent / ".build" / f"{path.stem}.json").read_text()).get("guid")
-    except (OSError, ValueError, AttributeError):
-        return None
-
-
-def integrity_problem(path: Path, expected_guid: str | None = None) -> str | None:
-    """Why the archive ``path`` is damaged (None when every member's CRC holds and its
-    modelDescription.xml reads, with ``expected_guid`` when given)."""
-    return _inspect(path, expected_guid)[0]
-
-
-def _inspect(path: Path, expected_guid: str | None) -> tuple[str | None, ModelDescription | None]:
-    try:
-        with zipfile.ZipFile(path) as archive:
-            bad = archive.testzip()
-    except (OSError, zipfile.BadZipFile, EOFError, ValueError) as err:
-        return f"not a readable zip archive ({type(err).__name__}: {err})", None
-    if bad is not None:
-        return f"member {bad} fails its CRC check", None
-    try:
-        description = read_model_description(str(path), validate=False)
-    except Exception as err:  # noqa: BLE001 - FMPy raises many kinds for a bad description
-        return f"modelDescription.xml does not read ({type(err).__name__}: {err})", None
-    if expected_guid is not None and description.guid != expected_guid:
-        return f"its GUID {description.guid} is not the {expected_guid} of its build", description
-    return None, description
 
 
 _CHECKED: dict[tuple, ModelDescription] = {}
@@ -80,7 +50,7 @@ def check_fmu(path: Path | str, model_name: str | None = None) -> ModelDescripti
     version = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, stamp_guid)
     description = _CHECKED.get(version)
     if description is None:
-        problem, description = _inspect(path, stamp_guid)
+        problem, description = inspect_fmu(path, stamp_guid)
         if problem is not None:
             raise _rebuild(path, f"the FMU is damaged: {problem}")
         _CHECKED[version] = description

@@ -1,0 +1,118 @@
+"""`make fmus`: BrakeByWire's FMUs, built through :mod:`modelica_compiler`'s API.
+
+The targets (the actuators, their controllers, the reference source and the vehicle corners) and
+the ``PRODUCER`` that says who made them: the project's version and license (pyproject.toml), Table 1's
+parameter sets and the project's checks on every FMU's documentation page
+(:mod:`orchestrator.fmi.documentation`). The same functions as the compiler's, with the library,
+producer and library path preset.
+
+Command line: ``python -m orchestrator.fmi.build [--compiler auto|embedded|omc] [--platforms linux64,win64]
+[NAME=Class ...]``; without targets it builds those of ``make fmus``.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import tomllib
+from pathlib import Path
+
+from modelica_compiler import (DEFAULT_PLATFORMS, BuildError, Outcome, Platform, Producer, Target, parse_platforms)
+from modelica_compiler import build_all as compiler_build_all
+from modelica_compiler import build_fmus as compiler_build_fmus
+from modelica_compiler import build_target as compiler_build_target
+from modelica_compiler.__main__ import add_build_options, parse_target, report
+from orchestrator.fmi import documentation
+from orchestrator.paths import FMU_DIRECTORY, MODELICA_DIRECTORY, PACKAGE_DIRECTORY
+
+ACTUATOR_LIBRARY = MODELICA_DIRECTORY / "BrakeByWire"
+"""The Modelica package directory of BrakeByWire."""
+ACTUATOR_TARGETS = (
+    Target("EHB", "BrakeByWire.Actuators.EHB"),
+    Target("EMB", "BrakeByWire.Actuators.EMB"),
+    Target("EWB", "BrakeByWire.Actuators.EWB"),
+)
+CONTROLLER_TARGETS = (
+    Target("MotorController", "BrakeByWire.Control.MotorController"),   # the EMB's and the EWB's cascade
+    Target("EHBController", "BrakeByWire.Control.EHBController"),
+    Target("ForceReference", "BrakeByWire.Control.ForceReference"),     # F_ref of the scenarios, for SSP
+)
+"""The controllers as FMUs (one per class, their matrices parameters: orchestrator.fmi.controllers)
+and the reference signal source."""
+VEHICLE_TARGETS = (
+    Target("EHBCorner", "BrakeByWire.Vehicle.EHBCorner"),
+    Target("EMBCorner", "BrakeByWire.Vehicle.EMBCorner"),
+    Target("EWBCorner", "BrakeByWire.Vehicle.EWBCorner"),
+)
+"""Each actuator braking the one-wheel vehicle (its inputs, outputs and parameters plus the vehicle's)."""
+DEFAULT_TARGETS = ACTUATOR_TARGETS + CONTROLLER_TARGETS + VEHICLE_TARGETS
+"""What ``make fmus`` builds."""
+
+PYPROJECT = PACKAGE_DIRECTORY.parent / "pyproject.toml"
+_PROJECT = tomllib.loads(PYPROJECT.read_text())["project"] if PYPROJECT.is_file() else {}
+PRODUCER = Producer(
+    name="brakebywire",
+    author="BrakeByWire contributors",
+    version=_PROJECT.get("version", "unknown"),
+    copyright="Copyright (c) BrakeByWire contributors",
+    license=_PROJECT.get("license", {}).get("text", "MIT"),
+    sections=documentation.sections,
+    checks=documentation.CHECKS,
+    inputs=tuple(p for p in (PACKAGE_DIRECTORY / "physics" / "parameters.py", PYPROJECT) if p.is_file()),
+)
+"""Who makes BrakeByWire's FMUs: the modelDescription attributes and the documentation page's sections.
+The page's Table 1 is read from orchestrator.physics.parameters, so a change there rebuilds the FMUs."""
+LIBRARY_PATH = (MODELICA_DIRECTORY,)
+"""Other libraries built here (the tests' models) may use BrakeByWire's classes."""
+
+
+def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
+                 platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> Outcome:
+    """:func:`modelica_compiler.build_target` with BrakeByWire's producer and library path."""
+    return compiler_build_target(target, library, output_dir, compiler, platforms, producer=PRODUCER,
+                                 library_path=LIBRARY_PATH)
+
+
+def build_all(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str,
+              platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> list[Outcome]:
+    """:func:`modelica_compiler.build_all` with BrakeByWire's producer and library path."""
+    return compiler_build_all(targets, library, output_dir, requested_compiler, platforms, producer=PRODUCER,
+                              library_path=LIBRARY_PATH)
+
+
+def build_fmus(targets: list[Target], library: Path, output_dir: Path, requested_compiler: str = "embedded",
+               platforms: tuple[Platform, ...] = DEFAULT_PLATFORMS) -> dict[str, Path]:
+    """:func:`modelica_compiler.build_fmus` with BrakeByWire's producer and library path."""
+    return compiler_build_fmus(targets, library, output_dir, requested_compiler, platforms, producer=PRODUCER,
+                               library_path=LIBRARY_PATH)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`make fmus`."""
+    parser = argparse.ArgumentParser(prog="python -m orchestrator.fmi.build",
+                                     description="Build BrakeByWire's FMI 2.0 FMUs (Model Exchange and Co-Simulation).")
+    parser.add_argument("targets", nargs="*", type=parse_target,
+                        help="NAME=Modelica.Class pairs (default: the actuators, controllers, reference and corners)")
+    add_build_options(parser, FMU_DIRECTORY)
+    parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
+                        help="Modelica package directory (holding package.mo)")
+    args = parser.parse_args(argv)
+    if not (args.library / "package.mo").is_file():
+        print(f"error: {args.library} holds no package.mo; pass --library the Modelica package directory",
+              file=sys.stderr)
+        return 2
+    try:
+        platforms = parse_platforms(args.platforms)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    try:
+        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler,
+                             platforms)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return report(outcomes)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,83 @@
+"""Compare two builds of the project: FMUs member by member, results tables byte by byte.
+
+    python tools/compare_builds.py fmus BEFORE_DIR AFTER_DIR
+    python tools/compare_builds.py results BEFORE_DIR AFTER_DIR
+
+For FMUs, each pair of archives must hold the same members with the same bytes, except for what a
+build is expected to change and the comparison names: generationDateAndTime, and where the
+generating tool's name changed (the ``--tool OLD NEW`` option), the tool's name and the GUID derived
+from the description that carries it (the GUID is then substituted in every member, binaries
+included, before they are compared). For results, every ``*.csv`` of BEFORE_DIR (recursively) must
+exist in AFTER_DIR with the same bytes. Exit status 0 when all agree, 1 otherwise, each difference
+printed.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import zipfile
+from pathlib import Path
+
+TIME = re.compile(rb'generationDateAndTime="[^"]*"')
+GUID = re.compile(rb'guid="(\{[0-9a-f-]+\})"')
+
+
+def _guid(archive: zipfile.ZipFile) -> bytes:
+    return GUID.search(archive.read("modelDescription.xml")).group(1)
+
+
+def compare_fmu(before: Path, after: Path, tool: tuple[str, str] | None) -> list[str]:
+    """The differences of two FMU archives beyond the expected ones."""
+    with zipfile.ZipFile(before) as old, zipfile.ZipFile(after) as new:
+        problems = []
+        old_names, new_names = set(old.namelist()), set(new.namelist())
+        if old_names != new_names:
+            problems.append(f"members differ: only before {sorted(old_names - new_names)}, "
+                            f"only after {sorted(new_names - old_names)}")
+        old_guid, new_guid = _guid(old), _guid(new)
+        if old_guid != new_guid and tool is None:
+            problems.append(f"GUID {old_guid.decode()} -> {new_guid.decode()}")
+        for name in sorted(old_names & new_names):
+            a, b = old.read(name), new.read(name)
+            a, b = TIME.sub(b"TIME", a), TIME.sub(b"TIME", b)
+            if tool is not None:
+                a = a.replace(old_guid, new_guid).replace(tool[0].encode(), tool[1].encode())
+            if a != b:
+                problems.append(f"{name}: {len(a)} bytes before, {len(b)} after, first difference at byte "
+                                f"{next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))}")
+        return problems
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("kind", choices=("fmus", "results"))
+    parser.add_argument("before", type=Path)
+    parser.add_argument("after", type=Path)
+    parser.add_argument("--tool", nargs=2, metavar=("OLD", "NEW"),
+                        help="the generating tool's old and new name (FMUs)")
+    args = parser.parse_args(argv)
+    failures = 0
+    pattern = "*.fmu" if args.kind == "fmus" else "**/*.csv"
+    files = sorted(p.relative_to(args.before) for p in args.before.glob(pattern))
+    if not files:
+        print(f"{args.before} holds no {pattern}")
+        return 1
+    for relative in files:
+        after = args.after / relative
+        if not after.is_file():
+            print(f"{relative}: missing in {args.after}")
+            failures += 1
+            continue
+        if args.kind == "fmus":
+            problems = compare_fmu(args.before / relative, after, tuple(args.tool) if args.tool else None)
+        else:
+            problems = [] if (args.before / relative).read_bytes() == after.read_bytes() else ["bytes differ"]
+        print(f"{relative}: {'identical' if not problems else '; '.join(problems)}")
+        failures += bool(problems)
+    print(f"{len(files) - failures} of {len(files)} identical")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
