@@ -4,7 +4,8 @@
     python tools/compare_builds.py results BEFORE_DIR AFTER_DIR
 
 For FMUs, each pair of archives must hold the same members with the same bytes, except for what a
-build is expected to change and the comparison names: generationDateAndTime, and where the
+build is expected to change and the comparison names: the generation time (generationDateAndTime, the
+documentation page's "generated ... by", a win64 DLL's link time stamp), and where the
 generating tool's name changed (the ``--tool OLD NEW`` option), the tool's name and the GUID derived
 from the description that carries it (the GUID is then substituted in every member, binaries
 included, before they are compared). For results, every ``*.csv`` of BEFORE_DIR (recursively) must
@@ -19,8 +20,17 @@ import sys
 import zipfile
 from pathlib import Path
 
-TIME = re.compile(rb'generationDateAndTime="[^"]*"')
+TIME = re.compile(rb'generationDateAndTime="[^"]*"|generated\n\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ by')
 GUID = re.compile(rb'guid="(\{[0-9a-f-]+\})"')
+
+
+def _without_link_time(member: bytes) -> bytes:
+    """A PE file (win64 DLL) with its COFF header's TimeDateStamp zeroed: the linker writes the time of
+    the link there, the binary's own generation time."""
+    if member[:2] != b"MZ":
+        return member
+    stamp = int.from_bytes(member[0x3C:0x40], "little") + 8
+    return member[:stamp] + bytes(4) + member[stamp + 4:]
 
 
 def _guid(archive: zipfile.ZipFile) -> bytes:
@@ -40,7 +50,7 @@ def compare_fmu(before: Path, after: Path, tool: tuple[str, str] | None) -> list
             problems.append(f"GUID {old_guid.decode()} -> {new_guid.decode()}")
         for name in sorted(old_names & new_names):
             a, b = old.read(name), new.read(name)
-            a, b = TIME.sub(b"TIME", a), TIME.sub(b"TIME", b)
+            a, b = TIME.sub(b"TIME", _without_link_time(a)), TIME.sub(b"TIME", _without_link_time(b))
             if tool is not None:
                 a = a.replace(old_guid, new_guid).replace(tool[0].encode(), tool[1].encode())
             if a != b:
