@@ -16,7 +16,7 @@ import sympy
 
 from modelica_compiler import mparse
 from modelica_compiler.errors import BuildError
-from modelica_compiler.functions import FunctionDef, FunctionTable, Local, _BodyTranslator
+from modelica_compiler.functions import FunctionDef, FunctionTable, Local, BodyTranslator
 from modelica_compiler.shield import AlgorithmText
 from modelica_compiler.translate import TIME
 
@@ -83,7 +83,7 @@ def _definition(table: FunctionTable, section: AlgorithmText, prefix: str, symbo
 
     relations: list[tuple[sympy.Basic, int]] = []     # relations outside noEvent, checked below
 
-    class _Translator(_BodyTranslator):
+    class _Translator(BodyTranslator):
         no_event = 0
 
         def expression(self, node: tuple) -> sympy.Basic:

@@ -19,7 +19,8 @@ from modelica_compiler.attributes import check_attributes
 from modelica_compiler.discrete import DiscreteUpdate, Sample, WhenChain, when_equations
 from modelica_compiler import arrays
 from modelica_compiler.errors import BuildError
-from modelica_compiler.functions import FlatCalls, FunctionTable
+from modelica_compiler.calls import FlatCalls
+from modelica_compiler.functions import FunctionTable
 from modelica_compiler.shield import shield_library
 from modelica_compiler.translate import Matrix, RelationTable, Translator, as_number, element_name
 

@@ -112,7 +112,7 @@ class Translator:
     pre_used: set[sympy.Symbol] = field(default_factory=set)
     indices: dict[str, sympy.Integer] = field(default_factory=dict)
     structural: set[sympy.Symbol] = field(default_factory=set)   # Integer parameters an index or range read
-    calls: Callable[..., sympy.Expr] | None = None   # user-defined function calls (functions.FlatCalls)
+    calls: Callable[..., sympy.Expr] | None = None   # user-defined function calls (calls.FlatCalls)
     component: str = ""                             # the component whose equation is translated
 
     def expression(self, node: dict[str, Any], events: bool = True) -> sympy.Basic:
