@@ -20,14 +20,21 @@ import scipy.linalg
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from orchestrator.fmi.build import Target, build_fmus
+from modelica_compiler import Target
+from modelica_compiler import build_fmus as compiler_build_fmus
 from modelica_compiler.errors import BuildError
 from modelica_compiler.frontend import load_flat_model
-from modelica_compiler.platforms import LINUX64
 from modelica_compiler.embedded import generate_sources
 from modelica_compiler.platforms import LINUX64
 
-LIBRARY = Path(__file__).parent / "models" / "conformance" / "Conformance"
+LIBRARY = Path(__file__).parents[1] / "models" / "conformance" / "Conformance"
+LIBRARY_PATH = (Path(__file__).parents[2] / "modelica",)
+"""The suite's vehicle models build on BrakeByWire's classes (as Modelica source)."""
+
+
+def build_fmus(targets, library, output_dir, **options):
+    """The compiler's build_fmus with the library path the suite needs."""
+    return compiler_build_fmus(targets, library, output_dir, library_path=LIBRARY_PATH, **options)
 
 
 def _table_of_squares(x: np.ndarray) -> np.ndarray:
@@ -265,7 +272,7 @@ def test_supported_model_matches_its_analytic_solution(fmus, name, fmi_type):
 @pytest.mark.parametrize("name", REFUSED)
 def test_refused_model_names_what_and_where(name):
     with pytest.raises(BuildError) as caught:
-        flat = load_flat_model(LIBRARY / "package.mo", f"Conformance.{name}", LIBRARY.parent)
+        flat = load_flat_model(LIBRARY / "package.mo", f"Conformance.{name}", LIBRARY.parent, LIBRARY_PATH)
         generate_sources(flat, name)
     message = str(caught.value)
     for text in REFUSED[name]:
@@ -552,7 +559,7 @@ def test_an_fmu_whose_functions_lack_derivatives_does_not_offer_directional_deri
 
 
 def test_the_derivative_annotation_is_what_the_jacobian_calls():
-    flat = load_flat_model(LIBRARY / "package.mo", "Conformance.FunctionLoop", LIBRARY.parent)
+    flat = load_flat_model(LIBRARY / "package.mo", "Conformance.FunctionLoop", LIBRARY.parent, LIBRARY_PATH)
     model_c, _, loops = generate_sources(flat, "FunctionLoop")
     jacobians = [part.split("}")[0] for part in model_c.split("_jacobian(ModelData *m, double *out)\n{")[1:]]
     assert loops == 2 and len(jacobians) == 2

@@ -1,4 +1,5 @@
-"""`make fmus` as a build: clear errors, rebuilding only what changed, atomic output, the omc path."""
+"""The compiler as a build (``python -m modelica_compiler``, ``build_all``): clear errors, rebuilding only
+what changed, atomic output, the omc path."""
 from __future__ import annotations
 
 import os
@@ -10,18 +11,20 @@ from pathlib import Path
 
 import pytest
 
-from orchestrator.fmi.build import choose_compiler
-from orchestrator.fmi.build import Target, build_all
+from modelica_compiler import Target, build_all
+from modelica_compiler.build import choose_compiler
 from modelica_compiler.errors import BuildError
 from modelica_compiler.omc import build_script, build_with_omc, find_omc
 from modelica_compiler.sources import RUNTIME_SOURCES
 
-MODELS = Path(__file__).parent / "models"
-REPOSITORY = Path(__file__).parents[1]
+MODELS = Path(__file__).parents[1] / "models"
+REPOSITORY = Path(__file__).parents[2]
+BRAKEBYWIRE = REPOSITORY / "modelica" / "BrakeByWire"
+"""A real library to compile (the compiler's tests use it as Modelica source only)."""
 
 
 def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "orchestrator.fmi.build", *arguments], cwd=REPOSITORY,
+    return subprocess.run([sys.executable, "-m", "modelica_compiler", *arguments], cwd=REPOSITORY,
                           capture_output=True, text=True, env=env)
 
 
@@ -43,8 +46,8 @@ def _cli(*arguments: str, env: dict[str, str] | None = None) -> subprocess.Compl
                                   "Integer and Boolean arrays are not supported", "use a Real array"]),
 ])
 def test_a_bad_model_fails_with_a_message_naming_class_and_place(tmp_path, package, expected):
-    result = _cli("--compiler", "embedded", "--library", str(MODELS / package), "--output", str(tmp_path),
-                  f"Broken={package.split('/')[1]}.Broken")
+    result = _cli(str(MODELS / package), f"Broken={package.split('/')[1]}.Broken", "--compiler", "embedded",
+                  "--output", str(tmp_path))
     assert result.returncode == 1
     for text in expected:
         assert text in result.stderr, f"{text!r} missing from:\n{result.stderr}"
@@ -52,7 +55,7 @@ def test_a_bad_model_fails_with_a_message_naming_class_and_place(tmp_path, packa
 
 
 def test_unknown_library_is_a_usage_error(tmp_path):
-    result = _cli("--library", str(tmp_path), "--output", str(tmp_path))
+    result = _cli(str(tmp_path), "Some.Model", "--output", str(tmp_path))
     assert result.returncode == 2 and "holds no package.mo" in result.stderr
 
 
@@ -109,7 +112,7 @@ def test_builds_are_reproducible_across_processes(tmp_path):
     generated = []
     for seed in ("1", "2"):
         output = tmp_path / seed
-        result = _cli("--compiler", "embedded", "--output", str(output), "EHB=BrakeByWire.Actuators.EHB",
+        result = _cli(str(BRAKEBYWIRE), "EHB=BrakeByWire.Actuators.EHB", "--compiler", "embedded", "--output", str(output),
                       env={**os.environ, "PYTHONHASHSEED": seed, "SOURCE_DATE_EPOCH": "1700000000"})
         assert result.returncode == 0, result.stderr
         generated.append(((output / ".build" / "EHB" / "sources" / "EHB.c").read_text(),
@@ -131,7 +134,7 @@ def test_forcing_omc_without_openmodelica_fails_clearly(tmp_path):
     if find_omc() is not None:
         pytest.skip("OpenModelica is installed here; the missing-omc message cannot be provoked")
     env = {k: v for k, v in os.environ.items() if k != "OPENMODELICA_HOME"}
-    result = _cli("--compiler", "omc", "--output", str(tmp_path), env=env)
+    result = _cli(str(BRAKEBYWIRE), "BrakeByWire.Actuators.EHB", "--compiler", "omc", "--output", str(tmp_path), env=env)
     assert result.returncode == 1
     assert "omc is not on PATH and OPENMODELICA_HOME is not set" in result.stderr
 
