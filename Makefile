@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -24,6 +24,10 @@ venv: $(STAMP)
 TEST_WORKERS ?= 2
 test: $(STAMP) system-packages test-packages fmus
 	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile
+
+# The architecture's import contracts (pyproject.toml's [tool.importlinter]; also a test of make test).
+imports: $(STAMP)
+	PYTHONPATH=tests $(VENV)/bin/lint-imports
 
 # Debian packages, installed only when missing (CI runs as root on a fresh machine): the mingw-w64
 # cross compiler for the win64 binaries (CVODE is compiled from modelica_compiler/sundials);

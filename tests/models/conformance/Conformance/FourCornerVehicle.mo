@@ -25,5 +25,5 @@ equation
   end for;
   annotation (experiment(StartTime=0, StopTime=1, Tolerance=1e-6, Interval=1e-3),
     Documentation(info="<html><p>Four independent corners: each is <code>Conformance.SingleCorner</code> with its own
-voltage and mass, so the vehicle's run must equal four single-corner runs (tests/test_fmu_conformance.py).</p></html>"));
+voltage and mass, so the vehicle's run must equal four single-corner runs (tests/compiler/test_conformance.py).</p></html>"));
 end FourCornerVehicle;
