@@ -14,7 +14,8 @@ from pathlib import Path
 CHECKOUT = Path(__file__).resolve().parents[1]
 PROBE = """
 import json, orchestrator, orchestrator.paths as paths
-from orchestrator import fastloop, modelica
+from orchestrator.loop import fastloop
+from orchestrator.library import frontend as modelica
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import Scenario
 run = fastloop.run("EMB", parameter_set("EMB", "initial"), Scenario("short", duration=0.01))
