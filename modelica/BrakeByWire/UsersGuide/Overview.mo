@@ -22,7 +22,11 @@ each a bond graph laid out as the paper's Figure 2 and compilable to an FMU on i
 <p><img src=\"modelica://BrakeByWire/Resources/Images/Actuators.EMB.diagram.svg\" alt=\"EMB diagram\"/>
 <img src=\"modelica://BrakeByWire/Resources/Images/Actuators.Components.MotorDrive.diagram.svg\" alt=\"motor drive bond graph\"/></p>
 <p><img src=\"modelica://BrakeByWire/Resources/Images/Actuators.EWB.diagram.svg\" alt=\"EWB bond graph\"/></p>
-<p>The Python package of the repository (<code>orchestrator</code>) compiles the actuators and controllers to FMI 2.0
-FMUs, runs the closed loops and the optimizations of the paper; a Python model of the same equations checks
-the Modelica models.</p></html>"));
+<p>The repository's Modelica compiler (<code>modelica_compiler</code>, a Python package of its own) compiles the
+actuators, controllers and vehicle corners to FMI 2.0 FMUs (<code>make fmus</code>, whose targets are in
+<code>orchestrator/fmi/build.py</code>). The Python package <code>orchestrator</code> runs the closed loops and the
+optimizations of the paper, in layers: <code>physics</code> (parameters, the paper's tables, scenarios and a Python
+model of the same equations that checks the Modelica models), <code>control</code> (the Youla designs),
+<code>fmi</code> (the FMUs), <code>loop</code> (the closed loops), <code>studies</code> (the optimizations and the
+vehicle stops) and <code>bench</code>.</p></html>"));
 end Overview;
