@@ -10,10 +10,11 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Callable
 
-from modelica_compiler.build import COMPILERS, Target, build_all
+from modelica_compiler.build import COMPILERS, Outcome, Target, build_all
 from modelica_compiler.errors import BuildError
-from modelica_compiler.platforms import DEFAULT_PLATFORMS, parse_platforms
+from modelica_compiler.platforms import DEFAULT_PLATFORMS, Platform, parse_platforms
 from modelica_compiler.producer import Producer
 
 
@@ -49,6 +50,26 @@ def add_build_options(parser: argparse.ArgumentParser, output: Path) -> None:
     parser.add_argument("--output", type=Path, default=output, help="directory for the .fmu files")
 
 
+def run_build(library: Path, platforms_text: str, build: Callable[[tuple[Platform, ...]], list[Outcome]]) -> int:
+    """The command lines' shared run: refuse a directory without package.mo and unknown platforms
+    (status 2) before any work, then ``build(platforms)``, then one line per outcome (status 1 when
+    any failed)."""
+    if not (library / "package.mo").is_file():
+        print(f"error: {library} holds no package.mo; give the Modelica package directory", file=sys.stderr)
+        return 2
+    try:
+        platforms = parse_platforms(platforms_text)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    try:
+        outcomes = build(platforms)
+    except BuildError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return report(outcomes)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m modelica_compiler",
                                      description="Compile Modelica classes to FMI 2.0 FMUs (Model Exchange and "
@@ -62,22 +83,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--model-version", default=Producer.version, help="modelDescription's version")
     parser.add_argument("--license", default=Producer.license, help="the model's license (SPDX)")
     args = parser.parse_args(argv)
-    if not (args.library / "package.mo").is_file():
-        print(f"error: {args.library} holds no package.mo; give the Modelica package directory", file=sys.stderr)
-        return 2
-    try:
-        platforms = parse_platforms(args.platforms)
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
     producer = Producer(author=args.author, version=args.model_version, license=args.license)
-    try:
-        outcomes = build_all(list(args.targets), args.library, args.output, args.compiler, platforms,
-                             producer=producer, library_path=tuple(args.library_path))
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 1
-    return report(outcomes)
+    return run_build(args.library, args.platforms, lambda platforms: build_all(
+        list(args.targets), args.library, args.output, args.compiler, platforms, producer=producer,
+        library_path=tuple(args.library_path)))
 
 
 if __name__ == "__main__":

@@ -16,11 +16,11 @@ import sys
 import tomllib
 from pathlib import Path
 
-from modelica_compiler import (DEFAULT_PLATFORMS, BuildError, Outcome, Platform, Producer, Target, parse_platforms)
+from modelica_compiler import DEFAULT_PLATFORMS, Outcome, Platform, Producer, Target
 from modelica_compiler import build_all as compiler_build_all
 from modelica_compiler import build_fmus as compiler_build_fmus
 from modelica_compiler import build_target as compiler_build_target
-from modelica_compiler.__main__ import add_build_options, parse_target, report
+from modelica_compiler.__main__ import add_build_options, parse_target, run_build
 from orchestrator.fmi import documentation
 from orchestrator.paths import FMU_DIRECTORY, MODELICA_DIRECTORY, PACKAGE_DIRECTORY
 
@@ -96,23 +96,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
                         help="Modelica package directory (holding package.mo)")
     args = parser.parse_args(argv)
-    if not (args.library / "package.mo").is_file():
-        print(f"error: {args.library} holds no package.mo; pass --library the Modelica package directory",
-              file=sys.stderr)
-        return 2
-    try:
-        platforms = parse_platforms(args.platforms)
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    try:
-        outcomes = build_all(list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler,
-                             platforms)
-    except BuildError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 1
-    return report(outcomes)
-
+    return run_build(args.library, args.platforms, lambda platforms: build_all(
+        list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler, platforms))
 
 if __name__ == "__main__":
     sys.exit(main())
