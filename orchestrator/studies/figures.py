@@ -9,7 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from orchestrator.studies.results import CaseResult  # noqa: E402
+from orchestrator.studies.closed_loop_case import CaseResult  # noqa: E402
 
 FIGURE_NUMBER = {("EHB", "step"): 8, ("EMB", "step"): 9, ("EWB", "step"): 10,
                  ("EHB", "ramp"): 11, ("EMB", "ramp"): 12, ("EWB", "ramp"): 13}

@@ -26,8 +26,10 @@ from orchestrator.studies.optimization.parallel import backend_in_use
 from orchestrator.studies.outputs import check_output_directory
 from orchestrator.studies.optimization.search import Problem, SearchResult, SearchSettings, optimize
 from orchestrator.studies.optimization.space import ParameterSpace
-from orchestrator.physics.parameters import check_values, parameter_set, parameters
+from orchestrator.physics.parameters import check_values, parameter_set
 from orchestrator.studies.pareto import pareto_problem, seeded_sets
+from orchestrator.studies.report import write_report
+from orchestrator.studies.search_space import search_space
 
 
 @dataclass(frozen=True)
@@ -48,13 +50,6 @@ FULL = Budget(tf=SearchSettings(seed=1, maxiter=20, popsize=6, polish_evaluation
 QUICK = Budget(tf=SearchSettings(seed=1, maxiter=3, popsize=3, polish_evaluations=6),
                nonlinear=SearchSettings(seed=1, maxiter=0, popsize=2, polish_evaluations=0),
                pareto=MOSettings(seed=1, pop_size=10, generations=3))
-
-
-def search_space(actuator: str) -> ParameterSpace:
-    """Table 1's parameters of ``actuator`` and their bounds."""
-    table = [p for p in parameters(actuator).values() if p.optimized]
-    return ParameterSpace(tuple(p.name for p in table), tuple(p.lower for p in table),
-                          tuple(p.upper for p in table))
 
 
 @dataclass
@@ -107,8 +102,6 @@ def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, w
                       scheduler: str | None = None, seed: int | None = None,
                       actuators=ACTUATORS, progress: bool = True) -> dict:
     """Everything `make optimize` does; returns a summary (also written to optimization/summary.json)."""
-    from orchestrator.studies.report import write_report
-
     out_dir = Path(out_dir)
     check_output_directory(out_dir)
     for actuator in actuators:      # a damaged or foreign FMU is refused now, not after a search

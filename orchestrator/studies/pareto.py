@@ -22,6 +22,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
 from orchestrator.studies.objectives import Objective, identity  # noqa: E402
+from orchestrator.studies.optimization.log import point_key  # noqa: E402
 from orchestrator.studies.optimization.multiobjective import MOProblem, MOResult, non_dominated  # noqa: E402
 from orchestrator.studies.optimization.space import ParameterSpace  # noqa: E402
 from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set  # noqa: E402
@@ -65,8 +66,6 @@ def front_table(result: MOResult, space: ParameterSpace, seeded: Mapping[str, Ma
     """Every non-dominated design: its parameters, OBJECTIVES, Eq 26's equal-weight cost, the names
     of the seeded sets it is ('' for a design the search found) and whether it is also on the
     two-objective energy-versus-settling-time front; sorted by settling time."""
-    from orchestrator.studies.optimization.log import point_key
-
     names = {}
     for name, values in seeded.items():
         names.setdefault(point_key(result.problem, space.to_unit(values)), []).append(name)

@@ -8,12 +8,13 @@ import numpy as np
 import pandas as pd
 
 from orchestrator.studies.figures import write_closed_loop_figures
-from orchestrator.studies.optimize import search_space
 from orchestrator.studies.pareto import (
     OBJECTIVES, dominance, dominance_statement, front_figure, front_table, history_table, hypervolume_figure,
     knee, lowest_energy_settling_by, seeded_sets)
 from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set, parameters
-from orchestrator.studies.results import Case, metrics_table, run_cases
+from orchestrator.studies.closed_loop_case import Case
+from orchestrator.studies.results import metrics_table, run_cases
+from orchestrator.studies.search_space import search_space
 
 
 def table1(optima) -> pd.DataFrame:

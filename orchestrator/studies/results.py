@@ -9,40 +9,21 @@ plant FMU, which agrees with ``closed_loop.run`` on the reference plant; tests/t
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
 from itertools import product
 from pathlib import Path
-from typing import Mapping
 
 import pandas as pd
 
 from orchestrator import ACTUATORS
 from orchestrator.loop import fastloop
-from orchestrator.loop.frame import ClosedLoopFailure, ClosedLoopRun
+from orchestrator.loop.frame import ClosedLoopFailure
 from orchestrator.loop.metrics import metrics
+from orchestrator.studies.closed_loop_case import Case, CaseResult
+from orchestrator.studies.figures import write_closed_loop_figures
 from orchestrator.studies.optimization.parallel import worker_pool
 from orchestrator.physics.paper import paper_energy
 from orchestrator.physics.parameters import PARAMETER_SETS, parameter_set
 from orchestrator.physics.scenarios import SCENARIOS
-
-
-@dataclass(frozen=True)
-class Case:
-    """One closed-loop run to make: ``params`` are complete physical parameters (SI)."""
-
-    actuator: str
-    set_name: str
-    scenario: str
-    params: Mapping[str, float]
-
-
-@dataclass(frozen=True)
-class CaseResult:
-    """A case and its run, or the reason it failed (never a number for a failed run)."""
-
-    case: Case
-    run: ClosedLoopRun | None
-    failure: str = ""
 
 
 def table1_cases(actuators=ACTUATORS, sets=PARAMETER_SETS, scenarios=tuple(SCENARIOS)) -> list[Case]:
@@ -85,8 +66,6 @@ def metrics_table(results: list[CaseResult]) -> pd.DataFrame:
 def write_closed_loop_results(directory: Path | str = "results", cases: list[Case] | None = None,
                               workers: int = 2, table_name: str = "closed_loop.csv") -> pd.DataFrame:
     """Run ``cases`` (default: Table 1's), write the table and Figures 8-13 into ``directory``."""
-    from orchestrator.studies.figures import write_closed_loop_figures
-
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     results = run_cases(cases or table1_cases(), workers)

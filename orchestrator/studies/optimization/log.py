@@ -30,6 +30,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Iterator, Mapping, Sequence
 
+from orchestrator.studies.optimization.space import ParameterSpace
+
 INFEASIBLE_COST = 1e9
 """Cost given to a failed evaluation (finite, so the search statistics stay defined)."""
 
@@ -85,8 +87,6 @@ def _line(record: Mapping) -> str:
 
 
 def _physical(space: Mapping, u: Sequence[float]) -> dict[str, float]:
-    from orchestrator.studies.optimization.space import ParameterSpace
-
     return ParameterSpace(tuple(space["names"]), tuple(space["lower"]), tuple(space["upper"])).to_physical(u)
 
 
