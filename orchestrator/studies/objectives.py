@@ -19,7 +19,6 @@ is smaller), so the initial set costs the sum of the weights of its nonzero term
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,6 +35,7 @@ from orchestrator.control.cascade import design
 from orchestrator.loop.metrics import metrics
 from orchestrator.physics.parameters import check_values, parameter_set
 from orchestrator.physics.scenarios import scenario
+from orchestrator.studies.fingerprint import fingerprint as scoring_fingerprint
 
 W_Y_LOW = 0.1
 """omega_L of W_Y as a multiple of the plant bandwidth (Section 2.3.1)."""
@@ -159,23 +159,16 @@ def objective(kind: str, actuator: str, weights: TFWeights | NonlinearWeights | 
     return Objective(kind, actuator, dataclasses.asdict(weights), normalization)
 
 
-PACKAGE_DIR = Path(__file__).resolve().parent
-NOT_SCORING = ("fmubuild", "bench.py", "memory.py", "report.py", "pareto.py", "figures.py", "results.py",
-               "ssp.py", "__main__.py", "examples.py", "modelica.py", "paper.py", "bounds.py")
-"""Parts of the package that never score a point (the FMUs the back end builds are hashed themselves)."""
+SCORING_ENTRIES = (__name__,)
+"""Where the fingerprint starts: this module's terms, and every module they import (``studies.fingerprint``)."""
 
 
 def fingerprint(kind: str, actuator: str, fmu_directory: Path = FMU_DIRECTORY) -> str:
-    """SHA-256 (first 16 hex digits) of what scores a point of ``kind``: the package's Python and C
-    sources but those in NOT_SCORING, and for 'nonlinear' the actuator's FMU (run by the fast loop)."""
-    hasher = hashlib.sha256()
-    sources = sorted(p for p in PACKAGE_DIR.rglob("*") if p.suffix in (".py", ".c", ".h") and p.is_file()
-                     and p.relative_to(PACKAGE_DIR).parts[0] not in NOT_SCORING)
-    for path in sources:
-        hasher.update(str(path.relative_to(PACKAGE_DIR)).encode() + b"\0" + path.read_bytes())
-    if kind == "nonlinear":
-        hasher.update(b"FMU\0" + (Path(fmu_directory) / f"{actuator}.fmu").read_bytes())
-    return hasher.hexdigest()[:16]
+    """SHA-256 (first 16 hex digits) of what scores a point of ``kind``: the sources this module
+    imports, transitively (``orchestrator.studies.fingerprint``), and for 'nonlinear' the actuator's
+    FMU (run by the fast loop)."""
+    fmus = [Path(fmu_directory) / f"{actuator}.fmu"] if kind == "nonlinear" else []
+    return scoring_fingerprint(SCORING_ENTRIES, fmus)
 
 
 def identity(objective: Objective) -> dict:
