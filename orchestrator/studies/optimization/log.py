@@ -101,16 +101,23 @@ def _clean(value):
     return value
 
 
-class EvaluationLog:
-    """The evaluations of one run, in the order they finished, backed by a JSON-lines file.
+class RecordLog:
+    """Records keyed by a string ``key``, in the order they finished, backed by a JSON-lines file:
+    one record a line, its fields and a checksum of them.
 
     ``header`` (JSON-serializable) is what the run is; a new file starts with it, an existing one
     must start with an equal one (LogMismatch otherwise). Without ``header`` the file's own header,
-    if any, is used to check its records (reading a finished run's log)."""
+    if any, is used to check its records (reading a finished run's log). A record whose checksum
+    does not hold (or that a subclass's ``_distrust`` rejects) is named in a warning and dropped; a
+    torn line is dropped; either rewrites the file without them.
+
+    Subclasses say what a record is: ``_load`` (fields -> record), ``_dump`` (record -> fields, with
+    a 'key'), ``_distrust`` (why a record read does not prove itself) and ``_answers`` (whether ``get``
+    returns it, or it is kept for the record only)."""
 
     def __init__(self, path: Path | str, header: Mapping | None = None):
         self.path = Path(path)
-        self._records: dict[str, Evaluation] = {}
+        self._records: dict[str, object] = {}
         self.torn_lines = 0
         self.rejected: list[str] = []
         """Why each record not trusted was dropped (line number and reason)."""
@@ -128,7 +135,7 @@ class EvaluationLog:
         for number, line in enumerate(lines[1 if stored is not None else 0:], start=2 if stored is not None else 1):
             try:
                 fields = json.loads(line)
-                record = Evaluation(**{k: v for k, v in fields.items() if k != "checksum"})
+                record = self._load({k: v for k, v in fields.items() if k != "checksum"})
             except (json.JSONDecodeError, TypeError):
                 self.torn_lines += 1
                 continue
@@ -136,8 +143,8 @@ class EvaluationLog:
             if problem is not None:
                 self.rejected.append(f"line {number} ({problem})")
                 continue
-            if record.status != "error":
-                self._records[record.key] = record
+            if self._answers(record):
+                self._records[fields["key"]] = record
         self.path.parent.mkdir(parents=True, exist_ok=True)
         if self.rejected:
             warnings.warn(f"{self.path}: {len(self.rejected)} record(s) not trusted, evaluated again: "
@@ -145,12 +152,75 @@ class EvaluationLog:
         if self.torn_lines or self.rejected or (self.header is not None and stored is None):
             self._rewrite()
 
-    def _distrust(self, fields: Mapping, record: Evaluation) -> str | None:
+    def _load(self, fields: dict):
+        """The record of a line's ``fields`` (without its checksum); TypeError if they are none."""
+        if not isinstance(fields.get("key"), str):
+            raise TypeError("a record needs a string 'key'")
+        return fields
+
+    def _dump(self, record) -> dict:
+        """The fields written of ``record``, 'key' among them."""
+        return dict(record)
+
+    def _distrust(self, fields: Mapping, record) -> str | None:
         """Why ``record`` (read as ``fields``) cannot be trusted, None when it proves itself."""
         if fields.get("checksum") != checksum(fields):
             return "checksum does not match its contents: edited or damaged"
-        if self.header is None:
-            return None
+        return None
+
+    def _answers(self, record) -> bool:
+        """Whether ``get`` returns ``record`` (else it is written for the record only)."""
+        return True
+
+    def _rewrite(self) -> None:
+        tmp = self.path.with_suffix(self.path.suffix + ".tmp")
+        with tmp.open("w") as f:
+            if self.header is not None:
+                f.write(json.dumps({"header": self.header}) + "\n")
+            for record in self._records.values():
+                f.write(_line(self._dump(record)) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+
+    def get(self, key: str):
+        return self._records.get(key)
+
+    def append(self, record) -> None:
+        """Write one record durably, then remember it (a record ``_answers`` refuses is written, for
+        the record, but ``get`` does not return it)."""
+        fields = self._dump(record)
+        with self.path.open("a") as f:
+            if f.tell() == 0 and self.header is not None:
+                f.write(json.dumps({"header": self.header}) + "\n")
+            f.write(_line(fields) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        if self._answers(record):
+            self._records[fields["key"]] = record
+
+    def __len__(self) -> int:
+        return len(self._records)
+
+    def __iter__(self) -> Iterator:
+        return iter(self._records.values())
+
+
+class EvaluationLog(RecordLog):
+    """The evaluations of one run (``Evaluation``), keyed by their point. Besides its checksum, a
+    record must be of this log's problem, its key that of its point and its parameter values those
+    of its point in the header's space; machinery failures (status 'error') are no answer."""
+
+    def _load(self, fields: dict) -> Evaluation:
+        return Evaluation(**fields)
+
+    def _dump(self, record: Evaluation) -> dict:
+        return asdict(record)
+
+    def _distrust(self, fields: Mapping, record: Evaluation) -> str | None:
+        problem = super()._distrust(fields, record)
+        if problem is not None or self.header is None:
+            return problem
         if record.problem != self.header.get("problem"):
             return f"problem {record.problem!r} is not this log's {self.header.get('problem')!r}"
         if record.key != point_key(record.problem, record.u):
@@ -160,34 +230,11 @@ class EvaluationLog:
             return "parameter values are not those of its point in this log's space"
         return None
 
-    def _rewrite(self) -> None:
-        tmp = self.path.with_suffix(self.path.suffix + ".tmp")
-        with tmp.open("w") as f:
-            if self.header is not None:
-                f.write(json.dumps({"header": self.header}) + "\n")
-            for record in self._records.values():
-                f.write(_line(asdict(record)) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, self.path)
+    def _answers(self, record: Evaluation) -> bool:
+        return record.status != "error"
 
     def get(self, key: str) -> Evaluation | None:
         return self._records.get(key)
-
-    def append(self, record: Evaluation) -> None:
-        """Write one record durably, then remember it (a machinery failure is written, for the
-        record, but is no answer: ``get`` does not return it)."""
-        with self.path.open("a") as f:
-            if f.tell() == 0 and self.header is not None:
-                f.write(json.dumps({"header": self.header}) + "\n")
-            f.write(_line(asdict(record)) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        if record.status != "error":
-            self._records[record.key] = record
-
-    def __len__(self) -> int:
-        return len(self._records)
 
     def __iter__(self) -> Iterator[Evaluation]:
         return iter(self._records.values())
