@@ -1,8 +1,8 @@
-"""The actuators with the one-wheel vehicle in the loop (issue 15).
+"""`make vehicle`: the actuators with the one-wheel vehicle in the loop (issue 15).
 
-- ``roads``: Burckhardt's tyre-road friction law and its road presets (the one definition; the
-  Modelica presets in ``BrakeByWire.Vehicle.Roads`` are held to it by a test).
-- ``reference``: the Python reference of actuator + one-wheel vehicle (the oracle of the corner FMUs).
-
-Kept import-light on purpose: ``orchestrator.physics.parameters`` reads the dry-asphalt row from ``roads``.
+- ``cases``: the stops (the stopping table's and the ranking's), how one is computed and what is
+  kept of it, and the fingerprint of the code and FMUs that compute it.
+- ``study``: running the stops resumably (the optimization's log and worker pool), the tables and
+  the report.
+- ``figures``: the stops over time, ABS off and on.
 """

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from orchestrator.studies.vehicle.study import fast_runner, reference_runner, write_vehicle_results
+from orchestrator.studies.optimization.log import FolderInUse, LogMismatch
+from orchestrator.studies.vehicle.cases import fast_runner, reference_runner
+from orchestrator.studies.vehicle.study import write_vehicle_results
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -20,7 +22,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--workers must be at least 1, got {args.workers}")
     runner = fast_runner if args.plant == "fast" else reference_runner
     print(f"make vehicle: plant {args.plant}, results in {args.output}/", file=sys.stderr, flush=True)
-    written = write_vehicle_results(args.output, runner=runner, workers=args.workers)
+    try:
+        written = write_vehicle_results(args.output, runner=runner, workers=args.workers)
+    except (LogMismatch, FolderInUse) as err:     # a log of other code or FMUs, a run already there
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     for line in written["verdict"]:
         print(line)
     print(f"wrote {written['csv']}, {written['ranking']}, {written['report']} and {len(written['figures'])} figures")
