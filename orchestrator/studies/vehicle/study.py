@@ -77,23 +77,32 @@ def run_cases(cases: list[Case], out_dir: Path, runner: Runner = fast_runner, *,
         if progress:
             print(f"{len(distinct)} distinct stops, {len(todo)} to run ({len(distinct) - len(todo)} kept in {log.path}) "
                   f"on {workers} worker(s)", file=sys.stderr, flush=True)
-        start = time.perf_counter()
-        with worker_pool(workers) as pool:
-            futures = {pool.submit(simulate, runner, case, frames): case for case in todo}
-            for i, future in enumerate(as_completed(futures), 1):
-                case = futures[future]
-                metrics, wall = future.result()
-                record = case_record(case, metrics, wall)
-                log.append(record | {"params": dict(case.params)})
-                done[case.key] = record
-                if progress:
-                    m = metrics
-                    what = (f"{m.stopping_distance:6.1f} m {m.stopping_time:5.2f} s {m.energy:8.2f} J locked "
-                            f"{m.locked_time:.2f} s" if m.stopped else m.status)
-                    print(f"[{i}/{len(todo)}] {case.actuator} {case.set_name:8s} {case.stop.road:11s} "
-                          f"ABS {'on ' if case.stop.slip_control else 'off'}: {what} ({wall:.1f} s; "
-                          f"{time.perf_counter() - start:.0f} s so far)", file=sys.stderr, flush=True)
+        if todo:
+            done |= _compute(todo, runner, frames, log, workers, progress)
     return [done[c.key] | {"study": c.study} for c in cases]
+
+
+def _compute(todo: list[Case], runner: Runner, frames: Path, log: StopLog, workers: int,
+             progress: bool) -> dict[str, dict]:
+    """Run ``todo`` on ``workers`` worker processes, logging each stop as it finishes; its records by key."""
+    done = {}
+    start = time.perf_counter()
+    with worker_pool(workers) as pool:
+        futures = {pool.submit(simulate, runner, case, frames): case for case in todo}
+        for i, future in enumerate(as_completed(futures), 1):
+            case = futures[future]
+            metrics, wall = future.result()
+            record = case_record(case, metrics, wall)
+            log.append(record | {"params": dict(case.params)})
+            done[case.key] = record
+            if progress:
+                m = metrics
+                what = (f"{m.stopping_distance:6.1f} m {m.stopping_time:5.2f} s {m.energy:8.2f} J locked "
+                        f"{m.locked_time:.2f} s" if m.stopped else m.status)
+                print(f"[{i}/{len(todo)}] {case.actuator} {case.set_name:8s} {case.stop.road:11s} "
+                      f"ABS {'on ' if case.stop.slip_control else 'off'}: {what} ({wall:.1f} s; "
+                      f"{time.perf_counter() - start:.0f} s so far)", file=sys.stderr, flush=True)
+    return done
 
 
 def _kept(record: Mapping) -> dict:
