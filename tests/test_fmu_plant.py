@@ -23,7 +23,7 @@ from orchestrator.physics.parameters import parameter_set
 from orchestrator.fmi.plant import FMUPlant, fmu_path
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.physics.scenarios import SCENARIOS
-from orchestrator.physics.stiff import IntegrationError
+from orchestrator.errors import IntegrationError
 
 from test_closed_loop import initial_step
 

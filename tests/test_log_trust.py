@@ -12,7 +12,7 @@ import pytest
 
 from orchestrator.studies.optimization.log import (
     EvaluationLog, FolderInUse, LogMismatch, LogRecordWarning, folder_lock)
-from orchestrator.studies.optimization.parallel import MachineryFailure
+from orchestrator.errors import MachineryFailure
 from orchestrator.studies.optimization.search import Problem, SearchSettings, optimize
 from orchestrator.studies.optimization.space import ParameterSpace
 

@@ -9,7 +9,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 from orchestrator.loop import fastloop
-from orchestrator.physics.stiff import IntegrationError
+from orchestrator.errors import IntegrationError
 from orchestrator.fmi.plant import FMUPlant
 from orchestrator.studies.optimization.log import EvaluationLog
 from orchestrator.studies.optimization.search import Problem, SearchSettings, optimize

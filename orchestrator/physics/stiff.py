@@ -13,6 +13,8 @@ from typing import Callable
 
 import numpy as np
 
+from orchestrator.errors import IntegrationError
+
 GAMMA = 0.43586652150845899942
 _B1 = -3 * GAMMA**2 / 2 + 4 * GAMMA - 0.25
 _B2 = 3 * GAMMA**2 / 2 - 5 * GAMMA + 1.25
@@ -30,10 +32,6 @@ MAX_SPLITS = 12
 """Halvings of a failing step before the integration fails (a step of h / 4096)."""
 
 Rhs = Callable[[np.ndarray], np.ndarray]
-
-
-class IntegrationError(RuntimeError):
-    """The implicit stages did not converge even on a much smaller step."""
 
 
 @dataclass

@@ -18,7 +18,8 @@ import pandas as pd
 
 from orchestrator import ACTUATORS
 from orchestrator.loop import fastloop
-from orchestrator.loop.frame import ClosedLoopFailure, ClosedLoopRun
+from orchestrator.errors import ClosedLoopFailure
+from orchestrator.loop.frame import ClosedLoopRun
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.optimization.parallel import worker_pool
 from orchestrator.physics.paper import paper_energy

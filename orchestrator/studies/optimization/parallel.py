@@ -36,6 +36,8 @@ from typing import Any, Callable, Iterable, Mapping
 
 from threadpoolctl import threadpool_limits
 
+from orchestrator.errors import MachineryFailure
+
 Objective = Callable[[Mapping[str, float]], Mapping[str, Any]]
 """params -> {'cost': float, 'terms': {...}, 'metrics': {...}}; may raise."""
 
@@ -61,11 +63,6 @@ def _warning_text(caught: warnings.WarningMessage) -> str:
 
 MACHINERY_ATTEMPTS = 3
 """Attempts at a point whose evaluation the machinery failed, before the run stops for it."""
-
-
-class MachineryFailure(RuntimeError):
-    """The machinery, not the design, failed an evaluation (an FMU instance in a bad state, a
-    worker or scheduler lost): retried, never a point's score."""
 
 
 def is_machinery_failure(err: BaseException) -> bool:

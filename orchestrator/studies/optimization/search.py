@@ -18,9 +18,10 @@ import numpy as np
 from scipy.optimize import differential_evolution, minimize
 from tqdm.auto import tqdm
 
+from orchestrator.errors import MachineryFailure
 from orchestrator.studies.optimization.log import INFEASIBLE_COST, Evaluation, EvaluationLog, folder_lock, point_key
 from orchestrator.studies.optimization.parallel import (
-    MACHINERY_ATTEMPTS, MachineryFailure, Objective, backend_in_use)
+    MACHINERY_ATTEMPTS, Objective, backend_in_use)
 from orchestrator.studies.optimization.space import ParameterSpace
 
 
