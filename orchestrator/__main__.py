@@ -10,12 +10,12 @@ from typing import Callable
 
 from orchestrator import ACTUATORS
 from orchestrator.loop import fastloop
-from orchestrator.loop.closed_loop import ClosedLoopFailure, run
+from orchestrator.errors import ClosedLoopFailure, MachineryFailure
+from orchestrator.loop.closed_loop import run
 from orchestrator.control.youla import DesignError
 from orchestrator.fmi.plant import FMUPlant
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.optimization.log import FolderInUse
-from orchestrator.studies.optimization.parallel import MachineryFailure
 from orchestrator.studies.outputs import check_output_file
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 from orchestrator.physics.scenarios import SCENARIOS, scenario
@@ -51,12 +51,12 @@ def simulate(actuator: str, set_name: str = "initial", scenario_name: str = "ste
     if output is not None:
         check_output_file(output)
     if plant == "fast":
-        result = fastloop.run(actuator, params, run_scenario)
+        result = fastloop.run(actuator, params, run_scenario, checked=True)
     elif plant == "fmu":
         with FMUPlant(actuator) as fmu:
-            result = run(actuator, params, run_scenario, plant=fmu)
+            result = run(actuator, params, run_scenario, plant=fmu, checked=True)
     else:
-        result = run(actuator, params, run_scenario)
+        result = run(actuator, params, run_scenario, checked=True)
     values = dataclasses.asdict(metrics(result))
     if show is not None:
         show(values)

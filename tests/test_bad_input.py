@@ -17,7 +17,8 @@ from hypothesis import strategies as st
 
 from orchestrator import ACTUATORS
 from orchestrator.__main__ import simulate
-from orchestrator.loop.closed_loop import WALL_BUDGET, ClosedLoopFailure
+from orchestrator.errors import ClosedLoopFailure
+from orchestrator.loop.master import WALL_BUDGET
 from orchestrator.control.youla import DesignError
 from orchestrator.physics.parameters import parameters
 

@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from orchestrator.loop import closed_loop
-from orchestrator.loop.closed_loop import ClosedLoopFailure, ReferencePlant, run
+from orchestrator.errors import ClosedLoopFailure
+from orchestrator.loop.closed_loop import run
+from orchestrator.loop.plants import ReferencePlant
 from orchestrator.control import cascade
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.loop.metrics import metrics

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from orchestrator.loop.closed_loop import ReferencePlant
+from orchestrator.loop.plants import ReferencePlant
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.reference import equations
 

@@ -1,5 +1,5 @@
 """One behaviour, three implementations: the sampled controllers of closed_loop.py (the definition:
-control/discrete.py and closed_loop._motor_step / _ehb_step), the C kernel's (fastloop/c/loop.c,
+control/discrete.py and control/steps.py's motor_step / ehb_step), the C kernel's (fastloop/c/loop.c,
 driven without a plant through bbw_control_sequence) and BrakeByWire.Control's (the controller FMUs
 of `make fmus`, with the ForceReference FMU as F_ref), fed the same random measurement sequences.
 
@@ -18,15 +18,15 @@ import math
 import numpy as np
 import pytest
 
-from orchestrator.loop import closed_loop
-from orchestrator.loop.closed_loop import motor_aids
-from orchestrator.loop.frame import FORCE_LIMIT, measurement_failure, plant_units
+from orchestrator.control.steps import ehb_step, motor_aids, motor_step
+from orchestrator.loop.frame import FORCE_LIMIT, measurement_failure
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.control.cascade import design
 from orchestrator.control.discrete import CONTROL_RATE, sampled_controllers
-from orchestrator.fmi.controllers import controller_parameters
+from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
 from orchestrator.loop.fastloop import kernel
 from orchestrator.loop.fastloop.loop import control_sequence
-from orchestrator.loop.fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS, ControllerFMU
+from orchestrator.loop.fmu_loop import ControllerFMU
 from orchestrator.fmi.plant import FMUSlave
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
@@ -89,10 +89,10 @@ def python_controllers(actuator: str, p, scenario, measured: np.ndarray) -> np.n
     names = [name for name, _ in plant_units(actuator, "outputs")]
     inputs = [name for name, _ in plant_units(actuator, "inputs")]
     if actuator == "EHB":
-        step = closed_loop._ehb_step
+        step = ehb_step
     else:
         friction, approach = motor_aids(actuator, p)
-        step = lambda c, F_ref, y: closed_loop._motor_step(c, F_ref, y, friction, approach)  # noqa: E731
+        step = lambda c, F_ref, y: motor_step(c, F_ref, y, friction, approach)  # noqa: E731
     rows = []
     for k, values in enumerate(measured):
         F_ref = scenario.reference(k / CONTROL_RATE)

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from orchestrator.loop import closed_loop, fastloop
-from orchestrator.loop.closed_loop import ClosedLoopFailure
+from orchestrator.errors import ClosedLoopFailure
 from orchestrator.control import cascade
 from orchestrator.loop.fastloop import build
 from orchestrator.loop.fastloop import loop as fastloop_loop
@@ -214,12 +214,12 @@ def test_no_memory_growth_and_no_files_over_many_runs(fmus, tmp_path, monkeypatc
     for _ in range(100):
         run()
     files = sorted(build.BUILD_DIR.rglob("*"))
-    instances = dict(fastloop_loop._PLANTS)
+    instances = fastloop_loop.open_plants()
     before = _rss_bytes()
     for _ in range(300):
         run()
     assert _rss_bytes() - before < 1 << 20
-    assert fastloop_loop._PLANTS == instances
+    assert fastloop_loop.open_plants() == instances
     assert sorted(build.BUILD_DIR.rglob("*")) == files
     assert not list(Path(tempfile.gettempdir()).glob("bbw-fastloop-*"))    # the FMU binaries' copies
 

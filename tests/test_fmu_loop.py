@@ -31,6 +31,7 @@ from fmpy.ssp.ssd import read_ssd, read_ssv
 
 from orchestrator.loop import closed_loop, fmu_loop
 from orchestrator.fmi import ssp
+from orchestrator.fmi.controllers import CONTROLLER_FMUS
 from orchestrator.fmi.plant import FMUPlant
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
@@ -100,7 +101,7 @@ def test_ssp_export_runs_in_libcosim_like_the_all_fmu_loop(fmu_directory, all_fm
         contents.extractall(tmp_path / "unpacked")
     for component in (ssp.PLANT, ssp.CONTROLLER, ssp.REFERENCE):
         read_ssv(str(tmp_path / "unpacked" / "resources" / f"{component}.ssv"), validate=True)
-    controller = fmu_loop.CONTROLLER_FMUS[actuator]
+    controller = CONTROLLER_FMUS[actuator]
     assert {"SystemStructure.ssd", f"resources/{actuator}.fmu", f"resources/{controller}.fmu",
             "resources/ForceReference.fmu", "resources/plant.ssv", "resources/controller.ssv",
             "resources/reference.ssv"} <= names

@@ -14,7 +14,7 @@ import pytest
 
 from orchestrator.control.discrete import CONTROL_RATE
 from orchestrator.loop.fastloop import kernel
-from orchestrator.loop.frame import plant_units
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.control import slip as slip_control
 from orchestrator.loop.fast_stop import control_sequence, corner_outputs

@@ -125,7 +125,7 @@ def test_compiled_stop_matches_the_python_stop(corner_fmus):
     so alike."""
     from orchestrator.loop.fast_stop import run_stop as fast_stop
     from orchestrator.loop.stop import run_stop
-    from orchestrator.physics.corner import CornerPlant
+    from orchestrator.loop.plants import CornerPlant
     p = parameter_set("EMB", "paper_nl")
     stop = full_braking("dry_asphalt", slip_control=True, v_start=5.0)
     python = run_stop("EMB", p, stop, lambda a, vp: CornerPlant(a, vp))

@@ -20,6 +20,7 @@ from scipy.integrate import cumulative_trapezoid
 from orchestrator.loop import closed_loop
 from orchestrator.library import frontend as modelica
 from orchestrator.loop.fastloop import loop
+from orchestrator.loop.plants import CornerPlant
 from orchestrator.fmi.plant import FMUSlave, fmu_path
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.reference import equations
@@ -233,7 +234,7 @@ def test_locked_wheel_stops_in_v_squared_over_two_mu_lock_g():
     assert x[stopped] > (100 / 3.6) ** 2 / (2 * mu_lock * vehicle["g_n"])
 
 
-class RecordingCornerPlant(corner.CornerPlant):
+class RecordingCornerPlant(CornerPlant):
     """The reference corner as closed_loop.run's plant, keeping every sample's measurements."""
 
     def __init__(self, *args, **kwargs):

@@ -64,7 +64,7 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
     # Preallocated, so that keeping the samples adds no Python objects to what is counted.
     table = np.zeros((evaluations // every + 1, 4), dtype=np.int64)
     taken, failed, start = 0, 0, time.perf_counter()
-    instances_before = len(fastloop_loop._PLANTS)
+    instances_before = len(fastloop_loop.open_plants())
     with threadpool_limits(limits=1), private_temporary_directory() as temporary, \
             tqdm(total=evaluations, desc=f"soak {actuator}", unit="eval", disable=not progress) as bar:
         for k in range(1, evaluations + 1):
@@ -85,8 +85,8 @@ def soak(actuator: str = "EHB", evaluations: int = 10_000, seed: int = 0, progre
             "second_half_heap_growth_B": last.heap_in_use_B - first.heap_in_use_B,
             "second_half_python_object_growth": last.python_objects - first.python_objects,
             "second_half_heap_growth_B_per_eval": (last.heap_in_use_B - first.heap_in_use_B) / max(done, 1),
-            "fmu_instances": len(fastloop_loop._PLANTS),
-            "fmu_instances_opened": len(fastloop_loop._PLANTS) - instances_before,
+            "fmu_instances": len(fastloop_loop.open_plants()),
+            "fmu_instances_opened": len(fastloop_loop.open_plants()) - instances_before,
             "leftover_temporary_dirs": sum(left),
             "leftover_temporary_files": len(left) - sum(left),
             "wall_s": time.perf_counter() - start}

@@ -95,16 +95,17 @@ def loop_specs(actuator: str) -> tuple[LoopSpec, ...]:
             LoopSpec("force", w[2], ZETA, ((FORCE_FILTER_RATIO * w[2], 4),)))
 
 
-def design(actuator: str, params: Mapping[str, float]) -> CascadeDesign:
+def design(actuator: str, params: Mapping[str, float], *, checked: bool = False) -> CascadeDesign:
     """Design the controllers of ``actuator`` ('EHB', 'EMB', 'EWB') for a physical parameter set.
 
     ``params`` may be partial; it is completed with the defaults and checked against Table 1's
-    bounds. Raises ValueError for bad input and youla.DesignError for a loop that cannot be made
+    bounds (check_values), unless ``checked`` says it already is (a caller that checked them).
+    Raises ValueError for bad input and youla.DesignError for a loop that cannot be made
     internally stable.
     """
     if actuator not in ACTUATORS:
         raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
-    p = check_values(actuator, dict(params))
+    p = dict(params) if checked else check_values(actuator, dict(params))
     try:
         return _design(actuator, p)
     except (np.linalg.LinAlgError, ArithmeticError) as err:     # physical, but too extreme to compute with
@@ -113,6 +114,7 @@ def design(actuator: str, params: Mapping[str, float]) -> CascadeDesign:
 
 
 def _design(actuator: str, p: Mapping[str, float]) -> CascadeDesign:
+    """``design`` for ``p``: checked values (check_values)."""
     specs = loop_specs(actuator)
     if actuator == "EHB":
         plant = from_ss(plants.ehb_plant(p), specs[0].omega_n)

@@ -14,16 +14,20 @@ from typing import Mapping
 
 import numpy as np
 
-from orchestrator.loop.closed_loop import motor_aids
 from orchestrator.control.cascade import CascadeDesign, design
 from orchestrator.control.discrete import (
     CONTACT_FORCE, CONTROL_RATE, CURRENT_LIMIT, EHB_DEADBAND, FRICTION_BAND, VOLTAGE_LIMIT, SampledController,
     sampled_controllers)
+from orchestrator.control.steps import motor_aids
 from orchestrator.physics.parameters import check_values
 
 CONTROLLER_CLASSES = {"EMB": "BrakeByWire.Control.MotorController", "EWB": "BrakeByWire.Control.MotorController",
                       "EHB": "BrakeByWire.Control.EHBController"}
 """Modelica class of each actuator's controller."""
+CONTROLLER_FMUS = {"EMB": "MotorController", "EWB": "MotorController", "EHB": "EHBController"}
+"""Controller FMU (fmus/<name>.fmu) of each actuator."""
+CONTROLLER_INPUTS = {"EMB": ("F_cl", "omega_m", "I_m"), "EWB": ("F_cl", "omega_m", "I_m"), "EHB": ("F_cl",)}
+"""Plant measurements fed to the controller FMU (same names on the plant FMU); F_ref comes from the scenario."""
 ORDERS = {"current": 2, "speed": 12, "force": 14, "clamp force": 4}
 """Order of each loop's controller in the Modelica blocks (the padded maximum)."""
 SUFFIX = {"current": "current", "speed": "speed", "force": "force", "clamp force": "force"}
@@ -32,14 +36,15 @@ SUFFIX = {"current": "current", "speed": "speed", "force": "force", "clamp force
 
 def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: float = CONTROL_RATE,
                           controller_design: CascadeDesign | None = None,
-                          compensate_friction: bool = True) -> dict[str, float]:
+                          compensate_friction: bool = True, checked: bool = False) -> dict[str, float]:
     """Parameter values of the actuator's controller block for physical parameters ``params``.
 
+    ``params`` are completed and checked (check_values) unless ``checked`` says they already are.
     The controllers are those closed_loop.run uses: ``sampled_controllers(design(actuator, p), rate)``
     unless ``controller_design`` is given. ValueError when a loop's order exceeds ORDERS.
     """
-    p = check_values(actuator, dict(params))
-    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
+    p = dict(params) if checked else check_values(actuator, dict(params))
+    controllers = sampled_controllers(controller_design or design(actuator, p, checked=True), rate)
     values: dict[str, float] = {"Ts": 1.0 / rate}
     for controller in controllers:
         values |= padded_matrices(controller)

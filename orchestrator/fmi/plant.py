@@ -1,6 +1,6 @@
 """An actuator FMU as the closed loop's ``Plant``: Co-Simulation through FMPy, one instance reused.
 
-``FMUPlant`` implements ``closed_loop.Plant`` with the Co-Simulation interface of
+``FMUPlant`` implements ``loop.plants.Plant`` with the Co-Simulation interface of
 ``fmus/<actuator>.fmu`` (``make fmus``). One FMU2Slave is instantiated per plant and reused:
 ``reset`` calls fmi2Reset (after the first run), sets the physical parameters before
 initialization and initializes at t = 0; ``set_inputs`` writes the inputs, which the FMU holds
@@ -31,10 +31,9 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2True, fmi2ValueReference
 
 from orchestrator.fmi.archive import Unpacked, actuator_model, check_fmu
-from orchestrator.physics.parameters import check_values
 from orchestrator.paths import FMU_DIRECTORY, missing  # noqa: F401 - FMU_DIRECTORY re-exported
 from orchestrator.physics.reference import equations
-from orchestrator.physics.stiff import IntegrationError
+from orchestrator.errors import IntegrationError
 
 RELATIVE_TOLERANCE = 1e-6
 """CVODE relative tolerance passed to fmi2SetupExperiment."""
@@ -141,7 +140,7 @@ class FMUSlave:
 
 
 class FMUPlant:
-    """An actuator FMU as a ``closed_loop.Plant`` (inputs held over each communication step)."""
+    """An actuator FMU as a ``loop.plants.Plant`` (inputs held over each communication step)."""
 
     def __init__(self, actuator: str, fmu: Path | None = None, tolerance: float = RELATIVE_TOLERANCE):
         self.actuator = actuator
@@ -156,8 +155,9 @@ class FMUPlant:
         self.time = 0.0
 
     def reset(self, params: Mapping[str, float]) -> None:
-        """Back to rest at t = 0 with the physical parameters ``params`` (SI), inputs zero."""
-        self.fmu.start(check_values(self.actuator, dict(params)), self.tolerance)
+        """Back to rest at t = 0 with the physical parameters ``params`` (checked values, check_values;
+        SI), inputs zero."""
+        self.fmu.start(dict(params), self.tolerance)
         self.time = 0.0
         references, values = self._inputs
         values[:] = [0.0] * len(values)

@@ -29,12 +29,11 @@ from typing import Mapping
 import pandas as pd
 from fmpy import read_model_description
 
-from orchestrator.loop.frame import plant_units
 from orchestrator.control.discrete import CONTROL_RATE
-from orchestrator.fmi.controllers import controller_parameters
-from orchestrator.loop.fmu_loop import CONTROLLER_FMUS, CONTROLLER_INPUTS
+from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY, fmu_path
 from orchestrator.physics.parameters import check_values
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -54,7 +53,7 @@ def export_ssp(actuator: str, params: Mapping[str, float], scenario: Scenario, d
     p = check_values(actuator, dict(params))
     fmus = {PLANT: fmu_path(actuator, fmu_directory), CONTROLLER: fmu_path(CONTROLLER_FMUS[actuator], fmu_directory),
             REFERENCE: fmu_path(REFERENCE_FMU, fmu_directory)}
-    values = {PLANT: p, CONTROLLER: controller_parameters(actuator, p, rate=rate),
+    values = {PLANT: p, CONTROLLER: controller_parameters(actuator, p, rate=rate, checked=True),
               REFERENCE: {"F_target": scenario.target, "rate": 0.0 if scenario.rate == float("inf") else scenario.rate}}
     types = {name: _types(fmu) for name, fmu in fmus.items()}
     ssd = _system_structure(actuator, scenario, rate, {name: fmu.name for name, fmu in fmus.items()}, types)

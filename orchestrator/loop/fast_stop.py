@@ -20,16 +20,14 @@ import pandas as pd
 
 from orchestrator.control.cascade import CascadeDesign
 from orchestrator.control.discrete import CONTROL_RATE, sampled_controllers
-from orchestrator.loop.fastloop import kernel
-from orchestrator.loop.fastloop import loop as fastloop
-from orchestrator.loop.fastloop.loop import _pack, _problem
-from orchestrator.loop.frame import plant_units
-from orchestrator.studies.optimization.parallel import MachineryFailure
-from orchestrator.physics.scenarios import Scenario
 from orchestrator.control import slip as slip_control
+from orchestrator.loop.fastloop import kernel
+from orchestrator.loop.fastloop.loop import kernel_plant, kernel_problem, pack_controllers, run_kernel
 from orchestrator.loop.stop import StopRun, StopSetup, prepare, stop_columns
-from orchestrator.physics.corner import VEHICLE_OUTPUTS
 from orchestrator.loop.stop_metrics import stop_metrics
+from orchestrator.physics.corner import VEHICLE_OUTPUTS
+from orchestrator.physics.plant_signals import plant_units
+from orchestrator.physics.scenarios import Scenario
 from orchestrator.physics.stop import V_STOP
 
 
@@ -43,7 +41,7 @@ def _stop_problem(setup: StopSetup, rate: float, fmu) -> kernel.Problem:
     duration = setup.n_steps / rate
     controllers = sampled_controllers(setup.cascade, rate)
     params = setup.params | setup.vehicle if fmu else setup.params
-    problem = _problem(setup.actuator, params, Scenario("stop", duration=duration), rate, controllers, True, fmu)
+    problem = kernel_problem(setup.actuator, params, Scenario("stop", duration=duration), rate, controllers, True, fmu)
     outputs = corner_outputs(setup.actuator)
     if not fmu:     # the controller-only problem reads every output the stop reads
         problem.n_outputs = len(outputs)
@@ -61,7 +59,7 @@ def _stop_problem(setup: StopSetup, rate: float, fmu) -> kernel.Problem:
         problem.slip_every = loop.every
         problem.slip_target = loop.error.target
         problem.slip_road[:] = [loop.error.c1, loop.error.c2, loop.error.c3]
-        problem.slip_controller = kernel.doubles(_pack([loop.controller]))
+        problem.slip_controller = kernel.doubles(pack_controllers([loop.controller]))
         problem.slip_rest = kernel.doubles(loop.rest)
         problem.slip_cutoff = loop.cutoff
         problem.slip_low_force = loop.low_speed_force
@@ -81,16 +79,10 @@ def run_stop(actuator: str, params: Mapping[str, float], stop, *, vehicle: Mappi
     Raises ValueError for bad input (before any simulation) and ClosedLoopFailure when the loop
     diverges or the plant fails."""
     setup = prepare(actuator, params, stop, vehicle=vehicle, controller_design=controller_design, rate=rate)
-    plant = fastloop._plant(actuator, fmu, True)
+    plant = kernel_plant(actuator, fmu, True)
     problem = _stop_problem(setup, rate, plant.fmu)
     columns = stop_columns(actuator)
-    rows = np.empty((problem.n_steps + 1, len(columns)))
-    outcome = plant.run(problem, rows)
-    if outcome.status != kernel.OK:
-        failure = fastloop._failure(actuator, outcome, problem.h, True)
-        if isinstance(failure, MachineryFailure):
-            fastloop._drop(plant)
-        raise failure
+    rows, outcome, _ = run_kernel(actuator, plant, problem, len(columns), True)
     frame = pd.DataFrame(rows[:outcome.step + 1], columns=columns)
     return StopRun(actuator, stop, frame, stop_metrics(frame))
 

@@ -16,7 +16,6 @@ Both return a ``frame.ClosedLoopRun`` with the columns of ``frame.frame_columns`
 from __future__ import annotations
 
 import ctypes
-import time
 from pathlib import Path
 from typing import Mapping
 
@@ -25,22 +24,15 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Boolean, fmi2ValueReference
 
 from orchestrator import ACTUATORS
-from orchestrator.loop.closed_loop import WALL_BUDGET
-from orchestrator.loop.frame import (
-    ClosedLoopFailure, control_failure, ClosedLoopRun, frame_columns, measurement_failure, plant_units)
 from orchestrator.control.discrete import CONTROL_RATE
-from orchestrator.fmi.controllers import controller_parameters
+from orchestrator.errors import IntegrationError
+from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY, FMUPlant, FMUSlave, fmu_path
+from orchestrator.loop.frame import ClosedLoopRun, frame_columns, internal_units
+from orchestrator.loop.master import WALL_BUDGET, FailureWords, RowSignals, run_master
 from orchestrator.physics.parameters import check_values
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
-from orchestrator.physics.stiff import IntegrationError
-
-CONTROLLER_FMUS = {"EMB": "MotorController", "EWB": "MotorController", "EHB": "EHBController"}
-"""Controller FMU (fmus/<name>.fmu) of each actuator."""
-CONTROLLER_INPUTS = {"EMB": ("F_cl", "omega_m", "I_m"), "EWB": ("F_cl", "omega_m", "I_m"), "EHB": ("F_cl",)}
-"""Plant measurements fed to the controller (same names on both FMUs); F_ref comes from the scenario."""
-INTERNAL_SIGNALS = {"EMB": ("omega_ref", "I_ref"), "EWB": ("omega_ref", "I_ref"), "EHB": ("u_ctrl",)}
-"""Controller outputs recorded but not connected to the plant."""
 
 
 class ControllerFMU:
@@ -51,7 +43,7 @@ class ControllerFMU:
         self.fmu = FMUSlave(fmu, f"{actuator}_controller", f"BrakeByWire.Control.{CONTROLLER_FMUS[actuator]}")
         self.types = {v.name: v.type for v in self.fmu.description.modelVariables}
         self.input_names = ["F_ref", *CONTROLLER_INPUTS[actuator]]
-        self.output_names = [name for name, _ in plant_units(actuator, "inputs")] + list(INTERNAL_SIGNALS[actuator])
+        self.output_names = [name for name, _ in plant_units(actuator, "inputs") + internal_units(actuator)]
         self._inputs = self.fmu.vector(self.input_names)
         self._outputs = self.fmu.vector(self.output_names)
         self.time = 0.0
@@ -119,10 +111,12 @@ class FMUClosedLoop:
             raise
 
     def run(self, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
-            compensate_friction: bool = True) -> ClosedLoopRun:
-        """One run through ``scenario`` with physical parameters ``params``; ClosedLoopFailure on divergence."""
-        p = check_values(self.actuator, dict(params))
-        parameters = controller_parameters(self.actuator, p, rate=rate, compensate_friction=compensate_friction)
+            compensate_friction: bool = True, checked: bool = False) -> ClosedLoopRun:
+        """One run through ``scenario`` with physical parameters ``params`` (completed and checked,
+        check_values, unless ``checked`` says they already are); ClosedLoopFailure on divergence."""
+        p = dict(params) if checked else check_values(self.actuator, dict(params))
+        parameters = controller_parameters(self.actuator, p, rate=rate, compensate_friction=compensate_friction,
+                                           checked=True)
         self.plant.reset(p)
         self.controller.reset(parameters)
         return ClosedLoopRun(self.actuator, scenario, self._co_simulate(scenario, rate))
@@ -133,48 +127,42 @@ class FMUClosedLoop:
         self.controller.close()
 
     def _co_simulate(self, scenario: Scenario, rate: float) -> pd.DataFrame:
+        """The master over both FMUs (reset already): the controller FMU's outputs at t_k from F_ref(t_k)
+        and the plant's measurements at t_k, both FMUs advanced together."""
         actuator, plant, controller = self.actuator, self.plant, self.controller
-        h, n = 1.0 / rate, int(round(scenario.duration * rate))
         n_commands = len(plant.input_names)
         measured = CONTROLLER_INPUTS[actuator]
-        output_names = [name for name, _ in plant_units(actuator, "outputs")]
-        rows = []
-        deadline = time.monotonic() + WALL_BUDGET
-        for k in range(n + 1):
-            t = k * h
-            if time.monotonic() > deadline:
-                raise ClosedLoopFailure(f"{actuator} all-FMU loop stopped at t = {t:.4f} s: over its wall-time "
-                                        f"budget of {WALL_BUDGET:g} s")
-            y = plant.measurements()
-            failure = measurement_failure(actuator, t, y)
-            if failure:
-                raise failure
+
+        def control(t: float, y: Mapping[str, float]):
             F_ref = scenario.reference(t)
             u = list(controller.outputs([F_ref, *(y[name] for name in measured)]))
-            failure = control_failure(actuator, t, dict(zip(controller.output_names, u)))
-            if failure:
-                raise failure
-            plant.set_inputs(dict(zip(plant.input_names, u[:n_commands])))
-            y = plant.measurements()        # power with the inputs now applied
-            rows.append((t, F_ref, *u[n_commands:], *u[:n_commands], *(y[name] for name in output_names)))
-            if k < n:
-                try:
-                    plant.do_step(h)
-                    controller.do_step(h)
-                except IntegrationError as err:
-                    raise ClosedLoopFailure(f"{actuator} all-FMU loop failed at t = {t:.4f} s: {err}") from err
+            return ((F_ref,), dict(zip(plant.input_names, u[:n_commands])),
+                    dict(zip(controller.output_names[n_commands:], u[n_commands:])))
+
+        def advance(h: float) -> None:
+            plant.do_step(h)
+            controller.do_step(h)
+
+        words = FailureWords(
+            over_budget=lambda t: (f"{actuator} all-FMU loop stopped at t = {t:.4f} s: over its wall-time "
+                                   f"budget of {WALL_BUDGET:g} s"),
+            integration_failed=lambda t, err: f"{actuator} all-FMU loop failed at t = {t:.4f} s: {err}")
+        rows = run_master(actuator, plant, control, h=1.0 / rate, n_steps=int(round(scenario.duration * rate)),
+                          signals=RowSignals.of(actuator), words=words, advance=advance)
         return pd.DataFrame(rows, columns=frame_columns(actuator))
 
 
 def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
-        fmu_directory: Path = FMU_DIRECTORY, compensate_friction: bool = True) -> ClosedLoopRun:
+        fmu_directory: Path = FMU_DIRECTORY, compensate_friction: bool = True, checked: bool = False) -> ClosedLoopRun:
     """Co-simulate the plant FMU and the controller FMU of ``actuator`` through ``scenario`` (one run).
+
+    ``params`` are completed and checked (check_values) unless ``checked`` says they already are.
 
     ValueError for an unknown actuator or parameters outside Table 1's bounds, FileNotFoundError
     (naming ``make fmus``) for a missing FMU, ClosedLoopFailure when the loop diverges or an FMU fails.
     """
     loop = FMUClosedLoop(actuator, fmu_directory)
     try:
-        return loop.run(params, scenario, rate=rate, compensate_friction=compensate_friction)
+        return loop.run(params, scenario, rate=rate, compensate_friction=compensate_friction, checked=checked)
     finally:
         loop.close()

@@ -4,7 +4,7 @@ carries it, and the failure checks.
 The paths are ``closed_loop.run`` (Python master, reference or FMU plant), ``fastloop.run`` (the
 compiled kernel, whose bbw_run applies the same checks in C: tests/test_controller_implementations.py
 holds the two to each other) and ``fmu_loop.run`` (plant and controller FMUs). The plant's inputs
-and outputs named here are also the reference model's (``orchestrator.physics.reference``).
+and outputs are those of ``orchestrator.physics.plant_signals``, the reference model's too.
 """
 
 from __future__ import annotations
@@ -15,31 +15,17 @@ from typing import Mapping
 
 import pandas as pd
 
-from orchestrator import ACTUATORS
+from orchestrator.errors import ClosedLoopFailure
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
 
 FORCE_LIMIT = 50e3
 """A clamp force beyond this [N] (five times the target) means the loop has diverged."""
 
-_MOTOR_INPUTS = (("V_in", "V"),)
-_MOTOR_OUTPUTS = (("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("I_m", "A"), ("omega_m", "rad/s"))
-PLANT_SIGNALS = {
-    "EHB": {"inputs": (("u_b", "1"), ("u_d", "1")),
-            "outputs": (("F_cl", "N"), ("P_usage", "W"), ("E_usage", "J"), ("P_cyl", "Pa"))},
-    "EMB": {"inputs": _MOTOR_INPUTS, "outputs": _MOTOR_OUTPUTS},
-    "EWB": {"inputs": _MOTOR_INPUTS, "outputs": _MOTOR_OUTPUTS},
-}
-"""(name, unit) of each actuator's plant inputs (build and dump valve openings, or motor voltage)
-and outputs (clamp force, power and energy of Eqs 25-26, the measured motor current and speed or the
-cylinder pressure)."""
 INTERNAL_SIGNALS = {"EHB": (("u_ctrl", "1"),), "EMB": (("omega_ref", "rad/s"), ("I_ref", "A")),
                     "EWB": (("omega_ref", "rad/s"), ("I_ref", "A"))}
 """(name, unit) of the controllers' recorded internal signals: the EHB force controller's unlimited
 output, or the motor cascade's speed and current references."""
-
-
-class ClosedLoopFailure(RuntimeError):
-    """The closed loop diverged (NaN, or a force beyond FORCE_LIMIT); the message says when and why."""
 
 
 @dataclass(frozen=True)
@@ -49,13 +35,6 @@ class ClosedLoopRun:
     actuator: str
     scenario: Scenario
     frame: pd.DataFrame
-
-
-def plant_units(actuator: str, which: str) -> tuple[tuple[str, str], ...]:
-    """(name, unit) of the plant's 'inputs' or 'outputs'."""
-    if actuator not in ACTUATORS:
-        raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
-    return PLANT_SIGNALS[actuator][which]
 
 
 def internal_units(actuator: str) -> tuple[tuple[str, str], ...]:

@@ -7,14 +7,13 @@ the resulting F_ref, apply its inputs and integrate to t_k+1 with them held. The
 sample where the vehicle speed falls below ``stop.V_STOP`` or at the stop's time limit, whichever
 comes first; ``metrics.stop_metrics`` then says whether it stopped.
 
-The plant is any ``closed_loop.Plant`` whose measurements add the vehicle's outputs (v, omega,
-slip, x, T_b, E_brake, E_tyre) to the actuator's: the corner reference (``vehicle.reference``) or
+The plant is any ``plants.Plant`` whose measurements add the vehicle's outputs (v, omega,
+slip, x, T_b, E_brake, E_tyre) to the actuator's: the corner reference (``plants.CornerPlant``) or
 a corner FMU.
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from typing import Callable, Mapping
 
@@ -22,15 +21,16 @@ import numpy as np
 import pandas as pd
 
 from orchestrator import ACTUATORS
-from orchestrator.loop.closed_loop import WALL_BUDGET, Plant, _ehb_step, _motor_step, motor_aids
+from orchestrator.control import slip as slip_control
 from orchestrator.control.cascade import CascadeDesign, design
 from orchestrator.control.discrete import CONTROL_RATE, sampled_controllers
-from orchestrator.loop.frame import (
-    ClosedLoopFailure, control_failure, internal_units, measurement_failure, plant_units)
-from orchestrator.physics.parameters import check_values
-from orchestrator.physics.stiff import IntegrationError
-from orchestrator.control import slip as slip_control
+from orchestrator.control.steps import ehb_step, motor_aids, motor_step
+from orchestrator.loop.frame import internal_units
+from orchestrator.loop.master import WALL_BUDGET, FailureWords, RowSignals, run_master
+from orchestrator.loop.plants import Plant
 from orchestrator.loop.stop_metrics import StopMetrics, stop_metrics
+from orchestrator.physics.parameters import check_values
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.corner import VEHICLE_OUTPUTS, vehicle_values
 from orchestrator.physics.stop import V_STOP, Stop, brake_force_per_deceleration, check_stop, time_limit
 
@@ -84,7 +84,7 @@ def prepare(actuator: str, params: Mapping[str, float], stop: Stop, *, vehicle: 
     check_stop(stop)                            # the road, the speed and the demand, before the vehicle's values
     vp = vehicle_values({**dict(vehicle or {}), "v_start": stop.v_start}, stop.road)
     check_stop(stop, vp)
-    cascade = controller_design or design(actuator, p)
+    cascade = controller_design or design(actuator, p, checked=True)
     slip = slip_control.design(cascade, vp, stop.road, stop.v_start) if stop.slip_control else None
     return StopSetup(actuator, p, vp, stop, cascade, slip, brake_force_per_deceleration(actuator, p, vp),
                      int(np.ceil(time_limit(stop, vp) * rate - 1e-9)))
@@ -100,10 +100,10 @@ class StopControllers:
         self.hold = None
         if setup.actuator == "EHB":
             self.hold = slip_control.valve_hold(setup.params, self.controllers[0]) if self.slip_loop else None
-            self.cascade_step = lambda c, F_ref, y: _ehb_step(c, F_ref, y, self._modulating_hold())  # noqa: E731
+            self.cascade_step = lambda c, F_ref, y: ehb_step(c, F_ref, y, self._modulating_hold())  # noqa: E731
         else:
             friction, approach = motor_aids(setup.actuator, setup.params)
-            self.cascade_step = lambda c, F_ref, y: _motor_step(c, F_ref, y, friction, approach)  # noqa: E731
+            self.cascade_step = lambda c, F_ref, y: motor_step(c, F_ref, y, friction, approach)  # noqa: E731
 
     def _modulating_hold(self) -> slip_control.ValveHold | None:
         """The EHB's ValveHold while the slip loop is engaged; None otherwise (Fig. 5's valve loop)."""
@@ -134,35 +134,13 @@ def run_stop(actuator: str, params: Mapping[str, float], stop: Stop, plant_facto
     control = StopControllers(setup, rate)
     plant = plant_factory(actuator, setup.vehicle)
     plant.reset(setup.params)
-    h = 1.0 / rate
-    internal_names = [name for name, _ in internal_units(actuator)]
-    input_names = [name for name, _ in plant_units(actuator, "inputs")]
-    output_names = [name for name, _ in plant_units(actuator, "outputs")] + [name for name, _ in VEHICLE_OUTPUTS]
-    rows = []
-    deadline = time.monotonic() + wall_budget
-    for k in range(setup.n_steps + 1):
-        t = k * h
-        if time.monotonic() > deadline:
-            raise ClosedLoopFailure(f"{actuator} stop ({stop.label}) stopped at t = {t:.4f} s: over its "
-                                    f"wall-time budget of {wall_budget:g} s")
-        y = plant.measurements()
-        failure = measurement_failure(actuator, t, y)
-        if failure:
-            raise failure
-        driver, inputs, internal = control.step(t, y)
-        failure = control_failure(actuator, t, inputs | internal)
-        if failure:
-            raise failure
-        plant.set_inputs(inputs)
-        y = plant.measurements()
-        rows.append((t, *driver, *(internal[c] for c in internal_names),
-                     *(inputs[c] for c in input_names), *(y[c] for c in output_names)))
-        if y["v"] < V_STOP or k == setup.n_steps:
-            break
-        try:
-            plant.do_step(h)
-        except IntegrationError as err:
-            raise ClosedLoopFailure(f"{actuator} stop ({stop.label}): plant integration failed at t = {t:.4f} s: "
-                                    f"{err}") from err
+    words = FailureWords(
+        over_budget=lambda t: (f"{actuator} stop ({stop.label}) stopped at t = {t:.4f} s: over its "
+                               f"wall-time budget of {wall_budget:g} s"),
+        integration_failed=lambda t, err: (f"{actuator} stop ({stop.label}): plant integration failed at "
+                                           f"t = {t:.4f} s: {err}"))
+    rows = run_master(actuator, plant, control.step, h=1.0 / rate, n_steps=setup.n_steps,
+                      signals=RowSignals.of(actuator, [name for name, _ in VEHICLE_OUTPUTS]), words=words,
+                      wall_budget=wall_budget, until=lambda y: y["v"] < V_STOP)
     frame = pd.DataFrame(rows, columns=stop_columns(actuator))
     return StopRun(actuator, stop, frame, stop_metrics(frame))

@@ -15,11 +15,13 @@ from typing import Mapping
 from orchestrator.physics.parameters import check_values
 
 
-def motor_angle_for_force(actuator: str, params: Mapping[str, float], force: float) -> float:
-    """Motor angle [rad] from rest to clamp force ``force`` [N] (quasi-static, rigid shaft for the EWB)."""
-    if actuator not in ("EMB", "EWB"):
-        raise ValueError(f"the viscous bound applies to the motor-driven EMB and EWB, not {actuator!r}")
-    p = check_values(actuator, dict(params))
+def motor_angle_for_force(actuator: str, params: Mapping[str, float], force: float, *,
+                          checked: bool = False) -> float:
+    """Motor angle [rad] from rest to clamp force ``force`` [N] (quasi-static, rigid shaft for the EWB).
+
+    ``params`` are completed and checked (check_values) unless ``checked`` says they already are."""
+    _require_motor(actuator)
+    p = dict(params) if checked else check_values(actuator, dict(params))
     N = p["N_s"] * p["N_p"]
     if actuator == "EMB":
         return (p["x_0"] + force / p["K_cal"]) / N
@@ -29,5 +31,13 @@ def motor_angle_for_force(actuator: str, params: Mapping[str, float], force: flo
 
 def minimum_viscous_energy(actuator: str, params: Mapping[str, float], force: float, duration: float) -> float:
     """Least energy [J] that D_m dissipates while the motor reaches ``force`` [N] within ``duration`` [s]."""
-    theta = motor_angle_for_force(actuator, params, force)
-    return check_values(actuator, dict(params))["D_m"] * theta**2 / duration
+    _require_motor(actuator)
+    p = check_values(actuator, dict(params))
+    theta = motor_angle_for_force(actuator, p, force, checked=True)
+    return p["D_m"] * theta**2 / duration
+
+
+def _require_motor(actuator: str) -> None:
+    """ValueError unless ``actuator`` is motor-driven (the bound needs a motor angle)."""
+    if actuator not in ("EMB", "EWB"):
+        raise ValueError(f"the viscous bound applies to the motor-driven EMB and EWB, not {actuator!r}")

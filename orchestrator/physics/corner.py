@@ -28,10 +28,8 @@ import numpy as np
 import pandas as pd
 
 from orchestrator import ACTUATORS
-from orchestrator.loop.closed_loop import ReferencePlant
 from orchestrator.physics.parameters import check_values, parameters
-from orchestrator.physics.reference import ActuatorEquations, InputFunction, _ewb_derivatives, equations, integrate
-from orchestrator.physics.stiff import Sdirk3
+from orchestrator.physics.reference import ActuatorEquations, InputFunction, ewb_derivatives, equations, integrate
 from orchestrator.physics.roads import Road, road_values
 
 VEHICLE_STATES = (("omega", "rad/s"), ("v", "m/s"), ("x", "m"), ("E_brake", "J"), ("E_tyre", "J"),
@@ -113,7 +111,7 @@ def corner_equations(actuator: str) -> ActuatorEquations:
     def derivatives(x, u, p):
         F_cl = act.clamp_force(x[:n], p)
         if actuator == "EWB":
-            dx_act = _ewb_derivatives(x[:n], u, p, _wedge_direction(x[n], x[4], p))
+            dx_act = ewb_derivatives(x[:n], u, p, _wedge_direction(x[n], x[4], p))
         else:
             dx_act = act.derivatives(x[:n], u, p)
         omega, v, T_b, F_x = vehicle_part(x, F_cl, p)
@@ -159,23 +157,3 @@ def simulate(actuator: str, inputs: InputFunction, t_end: float, *, params: Mapp
     return integrate(corner_equations(actuator), p, initial_state(actuator, p), inputs, t_end,
                      dt_out=dt_out, breakpoints=breakpoints, rtol=rtol)
 
-
-class CornerPlant(ReferencePlant):
-    """The corner as a ``closed_loop.Plant``: SDIRK3 steps with zero-order-hold inputs.
-
-    ``reset(params)`` takes the actuator's parameters (what ``closed_loop.run`` passes); the
-    vehicle's and the road come with the constructor. ``measurements()`` adds the vehicle's
-    outputs (VEHICLE_OUTPUTS and E_bearing) to the actuator's."""
-
-    def __init__(self, actuator: str, vehicle: Mapping[str, float] | None = None,
-                 road: str | Road | None = None, substeps: int = 1):
-        super().__init__(actuator, substeps)
-        self.vehicle = vehicle_values(vehicle, road)
-        self.equations = corner_equations(actuator)
-        self.x = np.zeros(len(self.equations.states))
-        self.integrator = Sdirk3(np.asarray(self.equations.state_scale, dtype=float))
-
-    def reset(self, params: Mapping[str, float]) -> None:
-        super().reset(params)
-        self.params = self.params | self.vehicle
-        self.x = initial_state(self.actuator, self.params)

@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
-from orchestrator.loop.frame import PLANT_SIGNALS
 from orchestrator.physics.parameters import check_values
+from orchestrator.physics.plant_signals import PLANT_SIGNALS
 
 InputFunction = Callable[[float], Mapping[str, float]]
 
@@ -104,8 +104,12 @@ def _ewb_force(x, p):
     return p["K_cal"] * max(x[5] * math.tan(p["alpha"]) - p["x_0"], 0.0)
 
 
-def _ewb_derivatives(x, u, p, friction_direction: float = 1.0):
-    """Eqs 9a-9h. ``friction_direction`` in [-1, 1] is the direction of the pad's friction on the wedge:
+def ewb_derivatives(x, u, p, friction_direction: float = 1.0):
+    """dx/dt of the EWB, Eqs 9a-9h.
+
+    ``x``: the states of ``EWB.states`` (I_m [A], omega_m [rad/s], z [rad], q_ax [m], V_w [m/s],
+    X_w [m], E_usage [J]); ``u``: {'V_in': motor voltage [V]}; ``p``: checked values (check_values).
+    ``friction_direction`` in [-1, 1] is the direction of the pad's friction on the wedge:
     1 for the stand-alone actuator, whose disc is taken to slide forward past the wedge at all times;
     the vehicle corner (orchestrator.physics.corner) sets it from the disc's sliding speed."""
     I_m, omega, z, q_ax, V_w, X_w, _ = x
@@ -134,7 +138,7 @@ EWB = ActuatorEquations(
             ("X_w", "m"), ("E_usage", "J")),
     inputs=_MOTOR_INPUTS,
     outputs=_MOTOR_OUTPUTS,
-    derivatives=_ewb_derivatives,
+    derivatives=ewb_derivatives,
     signals=_motor_signals(_ewb_force, 6),
     clamp_force=_ewb_force,
     state_scale=(10.0, 100.0, 1e-4, 1e-5, 0.1, 1e-3, 10.0),

@@ -100,7 +100,7 @@ def h2_norm(sys: ct.StateSpace) -> float:
 def tf_terms(actuator: str, params: Mapping[str, float]) -> tuple[dict[str, float], dict[str, float]]:
     """Raw (un-normalized) terms of Eq 24 and the quantities behind them."""
     p = check_values(actuator, dict(params))
-    cascade = design(actuator, p)
+    cascade = design(actuator, p, checked=True)
     youla = cascade.loops[0].Y
     for loop in cascade.loops[1:]:
         youla = youla * loop.Y
@@ -116,7 +116,7 @@ def tf_terms(actuator: str, params: Mapping[str, float]) -> tuple[dict[str, floa
 
 def nonlinear_terms(actuator: str, params: Mapping[str, float]) -> tuple[dict[str, float], dict[str, float]]:
     """Raw terms of Eq 26 from the 10 kN step, and every metric of the run."""
-    m = metrics(fastloop.run(actuator, check_values(actuator, dict(params)), scenario("step")))
+    m = metrics(fastloop.run(actuator, params, scenario("step")))     # fastloop.run checks params
     terms = {"energy": m.E_usage_J, "max_power": m.max_power_W, "settling_time": m.settling_time_s,
              "overshoot": m.overshoot_pct}
     return terms, dataclasses.asdict(m)

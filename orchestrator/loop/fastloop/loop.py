@@ -19,22 +19,21 @@ import numpy as np
 import pandas as pd
 
 from orchestrator import ACTUATORS
-from orchestrator.loop.closed_loop import motor_aids
-from orchestrator.loop.frame import (
-    FORCE_LIMIT, ClosedLoopFailure, ClosedLoopRun, control_failure, frame_columns, measurement_failure,
-    plant_units)
 from orchestrator.control.cascade import CascadeDesign, design
 from orchestrator.control.discrete import (
     CONTACT_FORCE, CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController, sampled_controllers)
+from orchestrator.control.steps import motor_aids
+from orchestrator.errors import ClosedLoopFailure, MachineryFailure
+from orchestrator.fmi.plant import FMU_DIRECTORY
+from orchestrator.loop.fastloop import kernel
+from orchestrator.loop.fastloop.plant import PlantFMU, plant_fmu
+from orchestrator.loop.frame import FORCE_LIMIT, ClosedLoopRun, control_failure, frame_columns, measurement_failure
+from orchestrator.paths import missing
+from orchestrator.physics.corner import VEHICLE_OUTPUTS, vehicle_values
 from orchestrator.physics.parameters import check_values
+from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
 from orchestrator.physics.stiff import MAX_ITERATIONS, TOLERANCE
-from orchestrator.loop.fastloop import kernel
-from orchestrator.fmi.plant import FMU_DIRECTORY
-from orchestrator.paths import missing
-from orchestrator.studies.optimization.parallel import MachineryFailure
-from orchestrator.physics.corner import VEHICLE_OUTPUTS, vehicle_values
-from orchestrator.loop.fastloop.plant import plant_fmu
 
 MISUSE = ("must not be called in the current state", "cannot be set in the current state",
           "unknown value reference", "null array")
@@ -63,43 +62,56 @@ class KernelWork:
 
 def run(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
         controller_design: CascadeDesign | None = None, compensate_friction: bool = True,
-        fmu: Path | None = None, vehicle: Mapping[str, float] | None = None) -> ClosedLoopRun:
+        fmu: Path | None = None, vehicle: Mapping[str, float] | None = None, checked: bool = False) -> ClosedLoopRun:
     """Run ``actuator`` with parameters ``params`` through ``scenario`` at ``rate`` [Hz] in the kernel.
 
     The plant is ``fmu`` (default ``fmus/<actuator>.fmu``, built by ``make fmus``). With ``vehicle``
     (the vehicle's parameters, ``orchestrator.physics.corner.vehicle_values``) the plant is the
     actuator braking the one-wheel vehicle (default ``fmus/<actuator>Corner.fmu``) under the same
-    cascade, and the frame gains the vehicle's outputs (``corner_columns``). Raises ValueError for
+    cascade, and the frame gains the vehicle's outputs (``corner_columns``). ``params`` are completed
+    and checked (check_values) unless ``checked`` says they already are. Raises ValueError for
     bad input and ClosedLoopFailure when the loop diverges or the plant fails.
     """
     return simulate(actuator, params, scenario, rate=rate, controller_design=controller_design,
-                    compensate_friction=compensate_friction, fmu=fmu, vehicle=vehicle)[0]
+                    compensate_friction=compensate_friction, fmu=fmu, vehicle=vehicle, checked=checked)[0]
 
 
 def simulate(actuator: str, params: Mapping[str, float], scenario: Scenario, *, rate: float = CONTROL_RATE,
              controller_design: CascadeDesign | None = None, compensate_friction: bool = True,
-             fmu: Path | None = None, vehicle: Mapping[str, float] | None = None) -> tuple[ClosedLoopRun, KernelWork]:
+             fmu: Path | None = None, vehicle: Mapping[str, float] | None = None,
+             checked: bool = False) -> tuple[ClosedLoopRun, KernelWork]:
     """``run``, and the kernel's work counts (for the benchmark's profile)."""
     if actuator not in ACTUATORS:
         raise ValueError(f"unknown actuator {actuator!r}: choose one of {', '.join(ACTUATORS)}")
-    p = check_values(actuator, dict(params))
+    p = dict(params) if checked else check_values(actuator, dict(params))
     corner = vehicle is not None
     vehicle_p = vehicle_values(vehicle) if corner else {}
-    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
-    plant = _plant(actuator, fmu, corner)
-    problem = _problem(actuator, p | vehicle_p, scenario, rate, controllers, compensate_friction, plant.fmu)
+    controllers = sampled_controllers(controller_design or design(actuator, p, checked=True), rate)
+    plant = kernel_plant(actuator, fmu, corner)
+    problem = kernel_problem(actuator, p | vehicle_p, scenario, rate, controllers, compensate_friction, plant.fmu)
     columns = corner_columns(actuator) if corner else frame_columns(actuator)
-    rows = np.empty((problem.n_steps + 1, len(columns)))
+    rows, outcome, kernel_s = run_kernel(actuator, plant, problem, len(columns), corner)
+    work = KernelWork(kernel_s, outcome.rhs_evaluations, outcome.jacobian_evaluations, outcome.state_events)
+    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns, copy=False)), work
+
+
+def run_kernel(actuator: str, plant: kernel.KernelPlant, problem: kernel.Problem, n_columns: int,
+               corner: bool = False) -> tuple[np.ndarray, kernel.Outcome, float]:
+    """Run ``problem`` on ``plant`` (of ``kernel_plant``): the recorded rows (one per sample, ``n_columns``
+    values each), the kernel's outcome and its wall time [s].
+
+    A run the kernel stopped raises what closed_loop.run raises at the same sample (``kernel_failure``);
+    a MachineryFailure also drops the plant instance (one in a state it should not be in is not reused)."""
+    rows = np.empty((problem.n_steps + 1, n_columns))
     start = time.perf_counter()
     outcome = plant.run(problem, rows)
     kernel_s = time.perf_counter() - start
     if outcome.status != kernel.OK:
-        failure = _failure(actuator, outcome, problem.h, corner)
+        failure = kernel_failure(actuator, outcome, problem.h, corner)
         if isinstance(failure, MachineryFailure):
-            _drop(plant)        # an instance in a state it should not be in is not reused
+            drop_plant(plant)
         raise failure
-    work = KernelWork(kernel_s, outcome.rhs_evaluations, outcome.jacobian_evaluations, outcome.state_events)
-    return ClosedLoopRun(actuator, scenario, pd.DataFrame(rows, columns=columns, copy=False)), work
+    return rows, outcome, kernel_s
 
 
 def corner_columns(actuator: str) -> list[str]:
@@ -112,7 +124,7 @@ def _output_names(actuator: str, corner: bool) -> list[str]:
     return [n for n, _ in plant_units(actuator, "outputs")] + ([n for n, _ in VEHICLE_OUTPUTS] if corner else [])
 
 
-def _plant(actuator: str, fmu: Path | None, corner: bool = False) -> kernel.KernelPlant:
+def kernel_plant(actuator: str, fmu: Path | None, corner: bool = False) -> kernel.KernelPlant:
     """This thread's kernel instance of ``fmu`` (default ``fmus/<actuator>.fmu``, or
     ``fmus/<actuator>Corner.fmu`` for a ``corner``), opened on first use."""
     path = (Path(fmu) if fmu else FMU_DIRECTORY / f"{actuator}{'Corner' if corner else ''}.fmu").resolve()
@@ -139,12 +151,18 @@ def _plant(actuator: str, fmu: Path | None, corner: bool = False) -> kernel.Kern
     return plant
 
 
-def _drop(plant: kernel.KernelPlant) -> None:
+def drop_plant(plant: kernel.KernelPlant) -> None:
     """Forget and free ``plant`` (an instance in a state it should not be in is not reused)."""
     with _PLANTS_LOCK:
         for key in [k for k, (_, p) in _PLANTS.items() if p is plant]:
             del _PLANTS[key]
     plant.close()
+
+
+def open_plants() -> list[kernel.KernelPlant]:
+    """The kernel FMU instances this process holds open now (every thread's), a snapshot."""
+    with _PLANTS_LOCK:
+        return [plant for _, plant in _PLANTS.values()]
 
 
 @atexit.register
@@ -157,9 +175,14 @@ def close_plants() -> None:
         plant.close()
 
 
-def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu) -> kernel.Problem:
-    """The kernel's description of the run (ctypes keeps the arrays it points to alive with it);
-    ``fmu`` None: the controllers, reference and limits only (``control_sequence``)."""
+def kernel_problem(actuator: str, p: Mapping[str, float], scenario: Scenario, rate: float,
+                   controllers: list[SampledController], compensate_friction: bool,
+                   fmu: PlantFMU | None) -> kernel.Problem:
+    """The kernel's description of a run of ``actuator`` through ``scenario`` at ``rate`` [Hz] with the
+    sampled ``controllers`` (ctypes keeps the arrays it points to alive with it).
+
+    ``p``: checked values (check_values) of the plant's parameters, set on ``fmu`` (the plant of
+    ``kernel_plant``); ``fmu`` None: the controllers, reference and limits only (``control_sequence``)."""
     names = lambda which: [n for n, _ in plant_units(actuator, which)]  # noqa: E731
     param_names = list(p) if fmu else []
     arrays = {
@@ -169,7 +192,7 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
         "output_refs": kernel.uints(fmu.refs(_output_names(actuator, fmu.corner)) if fmu
                                     else [0] * len(names("outputs"))),
         "state_scale": kernel.doubles(fmu.state_scales(p) if fmu else []),
-        "controllers": kernel.doubles(_pack(controllers)),
+        "controllers": kernel.doubles(pack_controllers(controllers)),
     }
     problem = kernel.Problem(
         kind=kernel.VALVES if actuator == "EHB" else kernel.MOTOR,
@@ -200,8 +223,8 @@ def control_sequence(actuator: str, params: Mapping[str, float], scenario: Scena
     or u_b, u_d) and the internal signals (omega_ref, I_ref; or u_ctrl); status is kernel.OK or the
     failure of bbw_run's checks at ``failing sample`` (-1 when none failed; rows from there on are zero)."""
     p = check_values(actuator, dict(params))
-    controllers = sampled_controllers(controller_design or design(actuator, p), rate)
-    problem = _problem(actuator, p, scenario, rate, controllers, compensate_friction, None)
+    controllers = sampled_controllers(controller_design or design(actuator, p, checked=True), rate)
+    problem = kernel_problem(actuator, p, scenario, rate, controllers, compensate_friction, None)
     measured = np.ascontiguousarray(measured, dtype=float)
     if measured.ndim != 2 or measured.shape[1] != problem.n_outputs:
         raise ValueError(f"measured must have one column per plant output "
@@ -211,8 +234,9 @@ def control_sequence(actuator: str, params: Mapping[str, float], scenario: Scena
     return signals, status, failing
 
 
-def _pack(controllers: list[SampledController]) -> list[float]:
-    """Per controller: n, D, lower, upper, k_aw, A (row-major), B, C (kernel.h's layout)."""
+def pack_controllers(controllers: list[SampledController]) -> list[float]:
+    """The sampled controllers as the kernel reads them: per controller n, D, lower, upper, k_aw,
+    A (row-major), B, C (kernel.h's layout; the units of each controller's signals)."""
     out: list[float] = []
     for c in controllers:
         A = np.asarray(c.A, dtype=float)
@@ -220,9 +244,10 @@ def _pack(controllers: list[SampledController]) -> list[float]:
     return out
 
 
-def _failure(actuator: str, outcome: kernel.Outcome, h: float, corner: bool = False) -> Exception:
-    """The kernel's stop as the exception closed_loop.run raises at the same sample (the frame module's
-    checks, with the values the kernel reports)."""
+def kernel_failure(actuator: str, outcome: kernel.Outcome, h: float, corner: bool = False) -> Exception:
+    """The kernel's stop (``outcome``, at sample ``outcome.step`` of step ``h`` [s]) as the exception
+    closed_loop.run raises at the same sample (the frame module's checks, with the values the kernel
+    reports); ``corner``: the plant is a corner FMU (its outputs include the vehicle's)."""
     t = outcome.step * h
     values = list(outcome.values)
     message = outcome.message.decode(errors="replace")

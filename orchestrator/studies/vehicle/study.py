@@ -132,7 +132,7 @@ def fast_runner(actuator: str, params: Mapping[str, float], stop: Stop) -> StopR
 def reference_runner(actuator: str, params: Mapping[str, float], stop: Stop) -> StopRun:
     """The Python loop over the corner reference (``vehicle.loop.run_stop`` with ``CornerPlant``)."""
     from orchestrator.loop.stop import run_stop
-    from orchestrator.physics.corner import CornerPlant
+    from orchestrator.loop.plants import CornerPlant
     return run_stop(actuator, params, stop, lambda a, vp: CornerPlant(a, vp))
 
 
