@@ -16,7 +16,7 @@ import pandas as pd
 
 from orchestrator import ACTUATORS
 from orchestrator.loop import fastloop
-from orchestrator.loop.frame import ClosedLoopFailure
+from orchestrator.errors import ClosedLoopFailure
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.closed_loop_case import Case, CaseResult
 from orchestrator.studies.figures import write_closed_loop_figures

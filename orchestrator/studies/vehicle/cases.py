@@ -29,7 +29,7 @@ from orchestrator.loop.fast_stop import run_stop as run_fast_stop
 from orchestrator.loop.stop import StopRun, run_stop
 from orchestrator.loop.stop_metrics import StopMetrics, ideal_stop
 from orchestrator.physics import roads
-from orchestrator.physics.corner import CornerPlant
+from orchestrator.loop.plants import CornerPlant
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 from orchestrator.physics.stop import DEMAND_G, Stop, full_braking, road_limit
 from orchestrator.studies.fingerprint import fingerprint as scoring_fingerprint
