@@ -3,7 +3,10 @@
 Alexander's three-stage, third-order, stiffly accurate SDIRK: every stage solves
 k = f(x + h sum a_ij k_j) with the same matrix I - h gamma J, so one LU (here an explicit small
 inverse) serves all stages and many steps. J is a finite-difference Jacobian, recomputed only when
-the simplified Newton iteration converges slowly; a step whose Newton iteration fails is split.
+the simplified Newton iteration converges slowly; a step whose Newton iteration fails is split in
+halves, at most MAX_SPLITS times over. The compiled kernel's SDIRK (orchestrator/loop/fastloop/c/sdirk.c)
+is the same algorithm and gets TOLERANCE, MAX_ITERATIONS and MAX_SPLITS from here, through its problem
+structure.
 """
 
 from __future__ import annotations
@@ -27,7 +30,9 @@ MAX_ITERATIONS = 6
 """Newton iterations per stage before the step counts as not converging."""
 
 MAX_SPLITS = 12
-"""Halvings of a failing step before the integration fails (a step of h / 4096)."""
+"""Halvings of a failing step before the integration fails: a step of h / 2**12 = h / 4096 that still
+fails is an IntegrationError (at 20 kHz, 12 ns). The one limit of both integrators: the kernel gets it
+as bbw_problem.max_splits."""
 
 Rhs = Callable[[np.ndarray], np.ndarray]
 
@@ -55,10 +60,11 @@ class Sdirk3:
     def step(self, f: Rhs, x: np.ndarray, h: float, splits: int = 0) -> np.ndarray:
         """x(t + h) from x(t); ``f`` is the right-hand side with the inputs held (zero-order hold).
 
-        A step that fails is split in halves, at most MAX_SPLITS times over (``splits`` so far):
-        beyond that IntegrationError, since a step of 2**-MAX_SPLITS h that still fails means the
-        model is not integrable at these parameters, and splitting on would only run for hours."""
-        for attempt in range(3):
+        A step that fails with the cached Jacobian is retried with a fresh one, then split in halves,
+        at most MAX_SPLITS times over (``splits`` so far): beyond that IntegrationError, since a step
+        of 2**-MAX_SPLITS h that still fails means the model is not integrable at these parameters,
+        and splitting on would only run for hours."""
+        for attempt in range(2):        # a second fresh Jacobian at the same x would be the same
             if self._J is None or attempt > 0:
                 self._J = self._jacobian(f, x)
                 self._M_inv = None
@@ -69,7 +75,7 @@ class Sdirk3:
             if result is not None:
                 return result
         # Still failing with a fresh Jacobian: split the step.
-        if h < 1e-9 or splits >= MAX_SPLITS:
+        if splits >= MAX_SPLITS:
             raise IntegrationError(f"implicit stages do not converge (step {h:.3g} s, split {splits} times)")
         half = self.step(f, x, h / 2, splits + 1)
         return self.step(f, half, h / 2, splits + 1)

@@ -38,9 +38,14 @@ class KernelBuildError(RuntimeError):
     """gcc is missing or refused the kernel sources; the message has the compiler's words."""
 
 
+def include_flags() -> list[str]:
+    """gcc's -I options for the kernel's sources: the FMI 2.0 headers and the FMU runtime (dense_lu.h)."""
+    return [f"-I{FMI_HEADERS_DIR}", f"-I{RUNTIME_DIR}"]
+
+
 def command(output: Path) -> list[str]:
     """The gcc command that builds the kernel into ``output``."""
-    return ["gcc", *FLAGS, f"-I{FMI_HEADERS_DIR}", f"-I{RUNTIME_DIR}", "-o", str(output),
+    return ["gcc", *FLAGS, *include_flags(), "-o", str(output),
             *(str(SOURCE_DIR / name) for name in SOURCES), "-ldl", "-lm"]
 
 

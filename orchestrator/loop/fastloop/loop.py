@@ -28,7 +28,7 @@ from orchestrator.control.discrete import (
     CONTACT_FORCE, CONTROL_RATE, EHB_DEADBAND, FRICTION_BAND, SampledController, sampled_controllers)
 from orchestrator.physics.parameters import check_values
 from orchestrator.physics.scenarios import Scenario
-from orchestrator.physics.stiff import MAX_ITERATIONS, TOLERANCE
+from orchestrator.physics import stiff
 from orchestrator.loop.fastloop import kernel
 from orchestrator.fmi.plant import FMU_DIRECTORY
 from orchestrator.paths import missing
@@ -178,7 +178,7 @@ def _problem(actuator, p, scenario, rate, controllers, compensate_friction, fmu)
         n_params=len(param_names), n_inputs=len(arrays["input_refs"]), n_outputs=len(arrays["output_refs"]),
         n_states=len(fmu.states) if fmu else 0, n_controllers=len(controllers),
         deadband=EHB_DEADBAND, force_limit=FORCE_LIMIT, friction_band=FRICTION_BAND,
-        newton_tol=TOLERANCE, newton_max_iter=MAX_ITERATIONS, **arrays)
+        newton_tol=stiff.TOLERANCE, newton_max_iter=stiff.MAX_ITERATIONS, max_splits=stiff.MAX_SPLITS, **arrays)
     if actuator != "EHB":
         friction, approach = motor_aids(actuator, p, compensate_friction)
         problem.omega_approach = approach.omega_approach

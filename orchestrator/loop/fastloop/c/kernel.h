@@ -24,7 +24,7 @@ enum bbw_status {
     BBW_NONFINITE_MEASUREMENT = 1,  /* a plant output is NaN or infinite */
     BBW_FORCE_LIMIT = 2,            /* |F_cl| beyond force_limit */
     BBW_NONFINITE_CONTROL = 3,      /* a controller signal is NaN or infinite */
-    BBW_INTEGRATION_FAILED = 4,     /* Newton does not converge even on a tiny step */
+    BBW_INTEGRATION_FAILED = 4,     /* Newton does not converge even on a step max_splits times halved */
     BBW_FMU_ERROR = 5,              /* an FMI call returned an error (message holds the FMU's log) */
     BBW_BAD_PROBLEM = 6             /* sizes beyond the kernel's limits */
 };
@@ -56,7 +56,8 @@ typedef struct {
     double deadband;                /* EHB valves closed below this force error [N] */
     double force_limit;             /* [N] */
     double newton_tol;              /* Newton stops when every correction < tol * scale */
-    int newton_max_iter;
+    int newton_max_iter;            /* Newton iterations per stage before a step counts as failing */
+    int max_splits;                 /* halvings of a failing step before the integration fails */
     /* The stop's outer loop (orchestrator/loop/stop.py), used when stop_on is 1: the driver's
      * force replaces the force reference above, the slip loop may lower it, and the run ends at
      * the first sample whose vehicle speed is below v_stop (outcome step: the last row written). */

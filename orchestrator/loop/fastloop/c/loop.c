@@ -379,7 +379,9 @@ int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns,
     }
     if (r == BBW_INTEGRATION_FAILED) {
         o->status = r;
-        snprintf(o->message, sizeof o->message, "implicit stages do not converge (step below %g s)", SMALLEST_STEP);
+        /* stiff.Sdirk3.step's IntegrationError, word for word */
+        snprintf(o->message, sizeof o->message, "implicit stages do not converge (step %.3g s, split %d times)",
+                 s.failed_step, s.max_splits);
         return r;
     }
     return fmu_failure(o, plant, r);

@@ -1,6 +1,8 @@
 /* Alexander's three-stage, third-order, stiffly accurate L-stable SDIRK with a cached Jacobian,
  * step for step the algorithm of orchestrator/physics/stiff.py (same tableau, simplified Newton with the
- * same convergence test, Jacobian refreshed only when Newton fails, failed steps halved).
+ * same convergence test, Jacobian refreshed only when Newton fails, a failing step halved at most
+ * problem->max_splits times: stiff.MAX_SPLITS, as the Newton limits are stiff.TOLERANCE and
+ * stiff.MAX_ITERATIONS).
  *
  * The FMU's relations are frozen in continuous-time mode, whereas the reference model evaluates
  * max() and |.| afresh at every stage; so when an event indicator changes sign over a step, the
@@ -29,6 +31,7 @@ void sdirk_init(sdirk *s, bbw_plant *plant, const bbw_problem *problem)
     s->scale = problem->state_scale;
     s->tol = problem->newton_tol;
     s->max_iter = problem->newton_max_iter;
+    s->max_splits = problem->max_splits;
 }
 
 static int jacobian(sdirk *s, double t, const double *x)
@@ -137,9 +140,9 @@ static int attempt(sdirk *s, double t, const double *x, double h, double *x1)
     return CONVERGED;
 }
 
-/* stiff.Sdirk3.step: cached Jacobian, then a fresh one, then two half steps. (stiff.py's third
- * attempt recomputes the same Jacobian at the same x, so it would fail identically: left out.) */
-static int step(sdirk *s, double t, const double *x, double h, double *x1)
+/* stiff.Sdirk3.step: cached Jacobian, then a fresh one, then two half steps, ``splits`` halvings
+ * deep so far; a step that still fails max_splits halvings deep is an integration failure. */
+static int step(sdirk *s, double t, const double *x, double h, int splits, double *x1)
 {
     for (int fresh = 0; fresh < 2; fresh++) {
         if (!s->have_jacobian || fresh) {
@@ -157,19 +160,20 @@ static int step(sdirk *s, double t, const double *x, double h, double *x1)
             return r;
         }
     }
-    if (h < SMALLEST_STEP) {
+    if (splits >= s->max_splits) {
+        s->failed_step = h;
         return BBW_INTEGRATION_FAILED;
     }
     double mid[BBW_MAX_STATES];
-    int r = step(s, t, x, h / 2, mid);
-    return r ? r : step(s, t + h / 2, mid, h / 2, x1);
+    int r = step(s, t, x, h / 2, splits + 1, mid);
+    return r ? r : step(s, t + h / 2, mid, h / 2, splits + 1, x1);
 }
 
 int sdirk_advance(sdirk *s, double t, double h, double *x)
 {
     int n = s->n, m = s->plant->n_indicators, r;
     double z0[BBW_MAX_INDICATORS], z1[BBW_MAX_INDICATORS], x1[BBW_MAX_STATES];
-    if ((r = fmu_indicators(s->plant, t, x, z0)) || (r = step(s, t, x, h, x1)) ||
+    if ((r = fmu_indicators(s->plant, t, x, z0)) || (r = step(s, t, x, h, 0, x1)) ||
         (r = fmu_indicators(s->plant, t + h, x1, z1))) {
         return r;
     }
@@ -185,10 +189,12 @@ int sdirk_advance(sdirk *s, double t, double h, double *x)
     }
     s->state_events++;
     double t_event = t + theta * h;
-    if ((r = step(s, t, x, theta * h, x1)) || (r = fmu_event(s->plant, t_event, x1)) ||
+    /* The two parts of a step split at an event are steps of their own: each may be halved
+     * max_splits times. */
+    if ((r = step(s, t, x, theta * h, 0, x1)) || (r = fmu_event(s->plant, t_event, x1)) ||
         (r = fmu_continuous(s->plant))) {
         return r;
     }
-    r = step(s, t_event, x1, (1.0 - theta) * h, x);
+    r = step(s, t_event, x1, (1.0 - theta) * h, 0, x);
     return r;
 }

@@ -6,14 +6,14 @@
 
 #include "fmu_me.h"
 
-#define SMALLEST_STEP 1e-9      /* [s]: a step this short that still fails is an integration failure */
-
 typedef struct {
     bbw_plant *plant;
     int n;
     const double *scale;        /* typical magnitude of each state */
     double tol;
     int max_iter;
+    int max_splits;             /* halvings of a failing step before the integration fails */
+    double failed_step;         /* [s]: the step that failed after max_splits halvings */
     int have_jacobian, have_lu;
     double lu_h;                /* step the factorization is for [s] */
     double J[BBW_MAX_STATES * BBW_MAX_STATES];
@@ -25,7 +25,8 @@ typedef struct {
 
 void sdirk_init(sdirk *s, bbw_plant *plant, const bbw_problem *problem);
 /* x(t + h) into x, with the FMU in continuous-time mode and its inputs held; located indicator
- * crossings update the relations on the way. Returns 0, BBW_INTEGRATION_FAILED or BBW_FMU_ERROR. */
+ * crossings update the relations on the way. Returns 0, BBW_FMU_ERROR or BBW_INTEGRATION_FAILED
+ * (with failed_step set) when a step still fails after max_splits halvings. */
 int sdirk_advance(sdirk *s, double t, double h, double *x);
 
 #endif
