@@ -9,7 +9,8 @@ from __future__ import annotations
 
 class IntegrationError(RuntimeError):
     """A plant could not be advanced over a communication step: the implicit stages of the SDIRK
-    did not converge even on a much smaller step, or an FMU's fmi2DoStep failed."""
+    did not converge on the step halved MAX_SPLITS times (orchestrator.physics.stiff), or an FMU's
+    fmi2DoStep failed."""
 
 
 class ClosedLoopFailure(RuntimeError):

@@ -33,7 +33,7 @@ from orchestrator.physics.corner import VEHICLE_OUTPUTS, vehicle_values
 from orchestrator.physics.parameters import check_values
 from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
-from orchestrator.physics.stiff import MAX_ITERATIONS, TOLERANCE
+from orchestrator.physics import stiff
 
 MISUSE = ("must not be called in the current state", "cannot be set in the current state",
           "unknown value reference", "null array")
@@ -201,7 +201,7 @@ def kernel_problem(actuator: str, p: Mapping[str, float], scenario: Scenario, ra
         n_params=len(param_names), n_inputs=len(arrays["input_refs"]), n_outputs=len(arrays["output_refs"]),
         n_states=len(fmu.states) if fmu else 0, n_controllers=len(controllers),
         deadband=EHB_DEADBAND, force_limit=FORCE_LIMIT, friction_band=FRICTION_BAND,
-        newton_tol=TOLERANCE, newton_max_iter=MAX_ITERATIONS, **arrays)
+        newton_tol=stiff.TOLERANCE, newton_max_iter=stiff.MAX_ITERATIONS, max_splits=stiff.MAX_SPLITS, **arrays)
     if actuator != "EHB":
         friction, approach = motor_aids(actuator, p, compensate_friction)
         problem.omega_approach = approach.omega_approach
