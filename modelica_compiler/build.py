@@ -68,7 +68,7 @@ def _input_files(library: Path, library_path: tuple[Path, ...]) -> list[Path]:
     """Everything a build reads: the Modelica package (and those of ``library_path``, which it may
     build on) and the back end's sources."""
     libraries = {library.resolve(), *(d.resolve() for d in library_path)}
-    modelica = [p for d in sorted(libraries) for p in d.rglob("*") if p.is_file() and p.suffix in (".mo", ".order")]
+    modelica = sorted({p for d in libraries for p in d.rglob("*") if p.is_file() and p.suffix in (".mo", ".order")})
     backend = [p for p in BACKEND_DIR.rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")]
     return modelica + backend
 

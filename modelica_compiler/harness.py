@@ -46,7 +46,7 @@ def cosimulate(fmu: Path, inputs: InputFunction, stop_time: float, step: float =
     unknown = sorted((set(parameters or {}) | set(names) | set(inputs(0.0))) - set(references))
     if unknown:
         raise ValueError(f"{fmu.name} has no variable(s) {', '.join(unknown)}")
-    with tempfile.TemporaryDirectory(prefix="fmubuild-cosimulate-") as unzipped:    # removed afterwards
+    with tempfile.TemporaryDirectory(prefix="modelica-compiler-cosimulate-") as unzipped:    # removed afterwards
         return _cosimulate(fmu, description, extract(str(fmu), unzipdir=unzipped), inputs, stop_time, step,
                            parameters, references, names)
 

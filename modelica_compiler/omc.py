@@ -44,7 +44,7 @@ def build_script(package_file: Path, class_name: str, file_name_prefix: str) -> 
 def build_with_omc(omc: Path, package_file: Path, class_name: str, destination: Path) -> None:
     """Run omc on the generated script in a scratch directory and move the FMU into place."""
     prefix = destination.stem
-    with tempfile.TemporaryDirectory(prefix=f"fmubuild-omc-{prefix}-") as work:
+    with tempfile.TemporaryDirectory(prefix=f"modelica-compiler-omc-{prefix}-") as work:
         script = Path(work) / f"build_{prefix}.mos"
         script.write_text(build_script(package_file, class_name, prefix))
         result = subprocess.run([str(omc), script.name], cwd=work, capture_output=True, text=True)

@@ -37,7 +37,7 @@ times the largest measured over Model Exchange (CVODE rtol 1e-8), Co-Simulation 
 step and ramp, 1 ms and 0.1/10 ms communication steps). Measured: F_cl 3.8e-6, E_usage 3.4e-6,
 P_cyl 1.4e-6, P_usage 2.2e-4, I_m 2.2e-4, omega_m 4.3e-4 (the largest three all EMB paper_nl, where the
 motor sticks and slips). CVODE scales its absolute tolerances by the state nominals: a change of
-nominals (fmubuild) moves these figures; re-measure with the tests' own comparisons."""
+nominals (modelica_compiler) moves these figures; re-measure with the tests' own comparisons."""
 
 
 @pytest.fixture(scope="module")

@@ -16,8 +16,8 @@ import pytest
 
 from orchestrator import ACTUATORS
 from orchestrator.fmi.plant import FMU_DIRECTORY
-from orchestrator.loop import closed_loop, fastloop
-from orchestrator.loop.frame import ClosedLoopFailure
+from orchestrator.errors import ClosedLoopFailure
+from orchestrator.loop import closed_loop, fastloop, plants
 from orchestrator.physics import stiff
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS
@@ -37,7 +37,7 @@ def test_a_step_that_cannot_converge_fails_alike_in_both_integrators(actuator_fm
                                                                      max_splits):
     monkeypatch.setattr(stiff, "MAX_SPLITS", max_splits)
     monkeypatch.setattr(stiff, "TOLERANCE", 0.0)        # what the kernel gets
-    plant = closed_loop.ReferencePlant(actuator)
+    plant = plants.ReferencePlant(actuator)
     plant.integrator.tol = 0.0                          # the reference plant's integrator, built already
     p, scenario = parameter_set(actuator), SCENARIOS["step"]
     with pytest.raises(ClosedLoopFailure) as python:

@@ -1,6 +1,6 @@
 """The stop's controllers in C against their Python definition, and ABS in simulated stops (issue 15).
 
-``vehicle.loop.StopControllers`` (driver demand, ``abs.SlipLoop``, the actuator's cascade) is the
+``loop.stop.StopControllers`` (driver demand, ``control.slip.SlipLoop``, the actuator's cascade) is the
 definition; the kernel's stop fields (fastloop/c/loop.c: stop_reference, slip_step, valve_hold) are
 held to it sample for sample over measurement sequences that drive the slip loop through engaging,
 limiting at zero and at the driver's force, and handing back, and the EHB's valves in and out of

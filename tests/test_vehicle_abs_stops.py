@@ -118,7 +118,7 @@ def test_without_abs_the_same_stop_locks(corner_fmus):
 
 
 def test_compiled_stop_matches_the_python_stop(corner_fmus):
-    """vehicle.fast.run_stop (C kernel, corner FMU) against vehicle.loop.run_stop (Python master, corner
+    """loop.fast_stop.run_stop (C kernel, corner FMU) against loop.stop.run_stop (Python master, corner
     reference): a short full-braking stop with ABS, sample for sample and in its metrics. From 5 m/s
     the slip loop cannot keep the EMB's wheel from locking below 2.06 m/s (the force loop is slower
     than the wheel at this speed), and below the cut-off it asks a fixed force: both loops must say

@@ -78,7 +78,7 @@ def test_driver_force_from_the_wheel_torque_balance():
 
 @pytest.mark.parametrize("actuator", ["EHB", "EMB", "EWB"])
 def test_torque_per_force_is_the_corner_reference_brake_torque(actuator):
-    """k_b against vehicle.reference.brake_torque on a wheel turning forward far from standstill
+    """k_b against physics.corner.brake_torque on a wheel turning forward far from standstill
     (tanh(1000) = 1), the EWB's wedge at rest; mu_cal moved off mu_pad so the two cannot be confused."""
     params = parameter_set(actuator) | ({"mu_cal": 0.42} if actuator == "EWB" else {})
     vp = vehicle_values()

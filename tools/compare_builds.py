@@ -9,12 +9,14 @@ documentation page's "generated ... by", a win64 DLL's link time stamp), and whe
 generating tool's name changed (the ``--tool OLD NEW`` option), the tool's name and the GUID derived
 from the description that carries it (the GUID is then substituted in every member, binaries
 included, before they are compared). For results, every ``*.csv`` of BEFORE_DIR (recursively) must
-exist in AFTER_DIR with the same bytes. Exit status 0 when all agree, 1 otherwise, each difference
+exist in AFTER_DIR with the same bytes; ``--ignore-column NAME`` compares the tables without that
+column, textually, cell for cell (``wall_s``, say: a stop's wall time differs between any two runs). Exit status 0 when all agree, 1 otherwise, each difference
 printed.
 """
 from __future__ import annotations
 
 import argparse
+import csv
 import re
 import sys
 import zipfile
@@ -59,6 +61,21 @@ def compare_fmu(before: Path, after: Path, tool: tuple[str, str] | None) -> list
         return problems
 
 
+def _without_columns(path: Path, ignored: set[str]) -> list[list[str]]:
+    with path.open(newline="") as handle:
+        rows = list(csv.reader(handle))
+    keep = [k for k, name in enumerate(rows[0] if rows else []) if name not in ignored]
+    return [[row[k] for k in keep if k < len(row)] for row in rows]
+
+
+def compare_table(before: Path, after: Path, ignored: set[str]) -> list[str]:
+    """The differences of two CSV files: bytes, or cells without the ``ignored`` columns."""
+    if not ignored:
+        return [] if before.read_bytes() == after.read_bytes() else ["bytes differ"]
+    return [] if _without_columns(before, ignored) == _without_columns(after, ignored) else [
+        f"cells differ (without {', '.join(sorted(ignored))})"]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("kind", choices=("fmus", "results"))
@@ -66,6 +83,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("after", type=Path)
     parser.add_argument("--tool", nargs=2, metavar=("OLD", "NEW"),
                         help="the generating tool's old and new name (FMUs)")
+    parser.add_argument("--ignore-column", action="append", default=[], metavar="NAME",
+                        help="a results column left out of the comparison (repeatable)")
     args = parser.parse_args(argv)
     failures = 0
     pattern = "*.fmu" if args.kind == "fmus" else "**/*.csv"
@@ -82,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.kind == "fmus":
             problems = compare_fmu(args.before / relative, after, tuple(args.tool) if args.tool else None)
         else:
-            problems = [] if (args.before / relative).read_bytes() == after.read_bytes() else ["bytes differ"]
+            problems = compare_table(args.before / relative, after, set(args.ignore_column))
         print(f"{relative}: {'identical' if not problems else '; '.join(problems)}")
         failures += bool(problems)
     print(f"{len(files) - failures} of {len(files)} identical")

@@ -12,7 +12,7 @@ arrays built once, so a communication step costs one fmi2SetReal, one fmi2DoStep
 fmi2GetReal call (tests/test_fmu_plant.py measures it).
 
 Safety: the FMU is checked before it is loaded (intact archive, the actuator's model, the GUID of
-its build: ``fmu_archive.check_fmu``), unpacked into a private temporary directory that ``close``
+its build: ``fmi.archive.check_fmu``), unpacked into a private temporary directory that ``close``
 removes; ``close`` is idempotent and any use after it raises ``RuntimeError`` (FMPy unloads the
 library on fmi2FreeInstance, so a second call would jump into unmapped code). Each plant's calls
 hold its own lock, so a plant shared between threads is never entered twice at once; a plant per

@@ -175,7 +175,7 @@ VEHICLE = (
     Parameter("J_y", "kg.m2", 1.17, "Wheel inertia", AUTHOR_CODE),
     Parameter("R_eff", "m", 0.3, "Wheel effective radius", AUTHOR_CODE),
     Parameter("b_w", "N.m.s/rad", 0.01, "Wheel bearing damping", AUTHOR_CODE, domain=NONNEGATIVE),
-    # The tyre's defaults are Burckhardt's dry-asphalt row, defined once in vehicle/roads.py.
+    # The tyre's defaults are Burckhardt's dry-asphalt row, defined once in physics/roads.py.
     Parameter("c1", "1", _DRY.c1, "Burckhardt coefficient c1 (dry asphalt)", _DRY.source + "; " + AUTHOR_CODE),
     Parameter("c2", "1", _DRY.c2, "Burckhardt coefficient c2 (dry asphalt)", _DRY.source + "; " + AUTHOR_CODE),
     Parameter("c3", "1", _DRY.c3, "Burckhardt coefficient c3 (dry asphalt)", _DRY.source + "; " + AUTHOR_CODE,

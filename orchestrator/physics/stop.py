@@ -10,7 +10,7 @@ and the tyre carries the body's inertia force M a:
 
 with k_b the brake torque per clamp force of a forward-turning wheel (``torque_per_force``: two pads
 2 mu_pad r_disc for the EHB and EMB; the wedge's pad and the reaction pad r_disc (mu_cal + mu_pad)
-for the EWB, as ``vehicle.reference.brake_torque``); bearing damping, a few N m, is left to the
+for the EWB, as ``physics.corner.brake_torque``); bearing damping, a few N m, is left to the
 force loop (``brake_force_per_deceleration``). This is
 the reference the actuator's own clamp-force cascade follows; the slip controller (``abs``) can
 only lower it.

@@ -45,7 +45,7 @@ equation
   connect(valves.u_b, u_b) annotation (Line(points={{58.8,24.8},{84.4,24.8},{84.4,60},{110,60}}, color={0,0,127}));
   connect(valves.u_d, u_d) annotation (Line(points={{58.8,15.2},{84.4,15.2},{84.4,0},{110,0}}, color={0,0,127}));
   annotation (Documentation(info="<html>
-<p><code>orchestrator.loop.closed_loop._ehb_step</code> as a block: the force controller's limited output drives the
+<p><code>orchestrator.control.steps.ehb_step</code> as a block: the force controller's limited output drives the
 build valve and <code>u_d = 1 - u_b</code> the dump valve; while the force error is inside the dead band both
 valves are closed (Fig. 5) and the controller keeps running.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),

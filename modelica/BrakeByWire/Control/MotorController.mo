@@ -117,7 +117,7 @@ equation
   connect(voltageLimit.y, current.u_sat) annotation (Line(points={{68.8,-60},{76,-60},{76,-74},{30,-74},{30,-69.6}}, color={0,0,127}));
   connect(voltageLimit.y, V_in) annotation (Line(points={{68.8,-60},{110,-60}}, color={0,0,127}));
   annotation (Documentation(info="<html>
-<p><code>orchestrator.loop.closed_loop._motor_step</code> as a block: while the clearance approach is active the
+<p><code>orchestrator.control.steps.motor_step</code> as a block: while the clearance approach is active the
 speed reference is <code>omega_approach</code> and the force controller is held at zero; otherwise it is the
 force controller's output. The speed controller adds the friction feed-forward and is limited to
 <code>+/-I_max</code>; the current controller is limited to <code>+/-V_max</code>; both feed their excess back

@@ -13,7 +13,7 @@ equation
   assert(deadband >= 0, "ValveLogic: the dead band must be zero or positive");
   u_b = noEvent(if abs(e) < deadband then 0 else u);
   u_d = noEvent(if abs(e) < deadband then 0 else 1 - u);
-  annotation (Documentation(info="<html><p>The valves of <code>orchestrator.loop.closed_loop._ehb_step</code>: the build valve
+  annotation (Documentation(info="<html><p>The valves of <code>orchestrator.control.steps.ehb_step</code>: the build valve
 follows the controller, the dump valve its complement; inside the dead band both are closed.</p></html>"),
     Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
                    Text(extent={{-90,40},{90,-40}}, textString="u_b u_d", lineColor={0,0,127}),

@@ -121,7 +121,7 @@ class PlantFMU:
 
 
 def plant_fmu(actuator: str, archive: Path, corner: bool = False) -> PlantFMU:
-    """The FMU ``archive`` of ``actuator`` (``corner``: of its corner), checked (``fmu_archive.check_fmu``)
+    """The FMU ``archive`` of ``actuator`` (``corner``: of its corner), checked (``fmi.archive.check_fmu``)
     and described."""
     description = check_fmu(archive, corner_model(actuator) if corner else actuator_model(actuator))
     if description.modelExchange is None:

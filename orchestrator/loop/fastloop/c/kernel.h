@@ -76,7 +76,7 @@ typedef struct {
     double slip_cutoff;             /* [m/s]: below this vehicle speed the slip loop no longer acts on the slip */
     double slip_low_force;          /* [N]: what it asks for below slip_cutoff once engaged */
     /* Under slip control, the EHB valve loop's state while the dead band holds the valves closed
-     * (vehicle/abs.py ValveHold): the controller's rest at the hold duty of the measured P_cyl. */
+     * (control/slip.py ValveHold): the controller's rest at the hold duty of the measured P_cyl. */
     int hold_on;
     double hold_valves[4];          /* S_b [m^2], S_d [m^2], P_in [Pa], dp_smooth [Pa] */
     const double *hold_rest;        /* n: the valve controller's state per unit duty at rest */

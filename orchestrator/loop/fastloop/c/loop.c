@@ -1,8 +1,8 @@
 /* The fixed-rate closed loop of orchestrator/loop/closed_loop.py, sample for sample.
  *
  * Controllers: SampledController.step of orchestrator/control/discrete.py (u = C x + D e + ff,
- * u_sat = clip(u), x <- A x + B (e + k_aw (u_sat - u))). The cascade: closed_loop._motor_step
- * (clearance approach, friction feed-forward, speed and current loops) or closed_loop._ehb_step
+ * u_sat = clip(u), x <- A x + B (e + k_aw (u_sat - u))). The cascade: control/steps.py motor_step
+ * (clearance approach, friction feed-forward, speed and current loops) or control/steps.py ehb_step
  * (valve range and dead band). Order per sample k, as closed_loop.run: read the measurements,
  * check them, run the controllers, apply the inputs, read the outputs again (power with the new
  * inputs), record, integrate to the next sample with the inputs held.
@@ -105,7 +105,7 @@ typedef struct {
     int touched;                    /* ClearanceApproach: first contact seen */
 } cascade;
 
-/* vehicle/abs.py's SlipLoop: rests at the driver's force until the slip reaches its target, then
+/* control/slip.py's SlipLoop: rests at the driver's force until the slip reaches its target, then
  * F_ref = clip(G_c (target - slip), 0, F_driver) until its output climbs back to the driver's; below
  * the cut-off speed it asks for the low-speed force (engaged) or passes the driver's. */
 typedef struct {
@@ -115,14 +115,14 @@ typedef struct {
     long count;
 } slip_loop;
 
-/* Burckhardt's mu(s), odd in s (vehicle/roads.py mu). */
+/* Burckhardt's mu(s), odd in s (physics/roads.py mu). */
 static double burckhardt(const double *c, double s)
 {
     double a = fabs(s);
     return copysign(c[0] * (1.0 - exp(-c[1] * a)) - c[2] * a, s);
 }
 
-/* vehicle/abs.py SlipError: target - s at and above the target, the friction still to gain over the
+/* control/slip.py SlipError: target - s at and above the target, the friction still to gain over the
  * slope at the target below it. */
 static double slip_error(const bbw_problem *p, double slip)
 {
@@ -158,7 +158,7 @@ static double slip_step(const bbw_problem *p, slip_loop *s, double slip, double 
     return driver < s->force ? driver : s->force;
 }
 
-/* The stop's driver (vehicle/stop.py Stop.demand_at and brake_force_per_deceleration) and slip loop:
+/* The stop's driver (physics/stop.py Stop.demand_at and brake_force_per_deceleration) and slip loop:
  * a_demand and F_driver at t into d[0], d[1]; returns F_ref. */
 static double stop_reference(const bbw_problem *p, slip_loop *s, double t, const double *y, double *d)
 {
@@ -191,7 +191,7 @@ static int stop_setup(const bbw_problem *p, slip_loop *s)
     return 0;
 }
 
-/* vehicle/abs.py ValveHold.openings: the fully open valves' build and dump flows over C_d sqrt(2 / rho)
+/* control/slip.py ValveHold.openings: the fully open valves' build and dump flows over C_d sqrt(2 / rho)
  * at the cylinder pressure P (taken within [0, P_in]). */
 static void valve_openings(const bbw_problem *p, double P, double *build, double *dump)
 {
