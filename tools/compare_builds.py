@@ -1,17 +1,20 @@
 """Compare two builds of the project: FMUs member by member, results tables byte by byte.
 
-    python tools/compare_builds.py fmus BEFORE_DIR AFTER_DIR
-    python tools/compare_builds.py results BEFORE_DIR AFTER_DIR
+    python tools/compare_builds.py fmus BEFORE_DIR AFTER_DIR [--tool OLD NEW]
+    python tools/compare_builds.py results BEFORE_DIR AFTER_DIR [--ignore-column NAME ...]
 
-For FMUs, each pair of archives must hold the same members with the same bytes, except for what a
-build is expected to change and the comparison names: the generation time (generationDateAndTime, the
-documentation page's "generated ... by", a win64 DLL's link time stamp), and where the
-generating tool's name changed (the ``--tool OLD NEW`` option), the tool's name and the GUID derived
-from the description that carries it (the GUID is then substituted in every member, binaries
-included, before they are compared). For results, every ``*.csv`` of BEFORE_DIR (recursively) must
-exist in AFTER_DIR with the same bytes; ``--ignore-column NAME`` compares the tables without that
-column, textually, cell for cell (``wall_s``, say: a stop's wall time differs between any two runs). Exit status 0 when all agree, 1 otherwise, each difference
-printed.
+For FMUs, each pair of archives must hold the same members with the same bytes, except for the
+generation time (generationDateAndTime, the documentation page's "generated ... by", a win64 DLL's
+link time stamp). ``--tool OLD NEW`` also substitutes the generating tool's name and the GUID that
+is derived from the description carrying it, in every member; a binary then still differs in its
+linker's build id (ELF) or checksum (PE), which hash its bytes. Builds to be compared whole are
+best made with SOURCE_DATE_EPOCH set and into the same output directory (the win64 linker derives a
+DLL's image base from its path): the archives are then byte-identical, and ``cmp`` says so too.
+
+For results, every ``*.csv`` of BEFORE_DIR (recursively) must exist in AFTER_DIR with the same
+bytes; ``--ignore-column NAME`` compares the tables without that column, textually, cell for cell
+(``wall_s``, say: a stop's wall time differs between any two runs). Exit status 0 when all agree,
+1 otherwise, each difference printed.
 """
 from __future__ import annotations
 
