@@ -20,7 +20,7 @@ from modelica_compiler import DEFAULT_PLATFORMS, Outcome, Platform, Producer, Ta
 from modelica_compiler import build_all as compiler_build_all
 from modelica_compiler import build_fmus as compiler_build_fmus
 from modelica_compiler import build_target as compiler_build_target
-from modelica_compiler.__main__ import add_build_options, parse_target, run_build
+from modelica_compiler.cli import add_build_options, parse_target, run_build
 from orchestrator.fmi import documentation
 from orchestrator.paths import FMU_DIRECTORY, MODELICA_DIRECTORY, PACKAGE_DIRECTORY
 

@@ -57,7 +57,7 @@ def test_without_a_producer_the_page_has_only_the_compilers_sections(tmp_path):
 
 
 def test_the_command_line_compiles_and_loads_nothing_of_the_orchestrator(tmp_path):
-    script = ("import json, sys\nfrom modelica_compiler.__main__ import main\n"
+    script = ("import json, sys\nfrom modelica_compiler.cli import main\n"
               f"status = main([{str(LIBRARY)!r}, 'FmuTests.NonlinearLoop', '--compiler', 'embedded', "
               f"'--platforms', 'linux64', '--output', {str(tmp_path)!r}, '--author', 'Someone'])\n"
               "print(json.dumps({'status': status, 'orchestrator': sorted(m for m in sys.modules "
