@@ -101,6 +101,21 @@ def _clean(value):
     return value
 
 
+NON_FINITE = {repr(v): v for v in (math.nan, math.inf, -math.inf)}
+"""The strings ``_clean`` writes for the non-finite floats, and the floats they stand for."""
+
+
+def restore_non_finite(value):
+    """``_clean``'s inverse: the non-finite floats a line holds as strings, as floats again."""
+    if isinstance(value, str):
+        return NON_FINITE.get(value, value)
+    if isinstance(value, dict):
+        return {k: restore_non_finite(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [restore_non_finite(v) for v in value]
+    return value
+
+
 class RecordLog:
     """Records keyed by a string ``key``, in the order they finished, backed by a JSON-lines file:
     one record a line, its fields and a checksum of them.

@@ -30,7 +30,7 @@ from orchestrator.fmi.plant import FMU_DIRECTORY
 from orchestrator.loop import fastloop
 from orchestrator.physics import roads
 from orchestrator.physics.scenarios import scenario
-from orchestrator.studies.optimization.log import RecordLog, folder_lock
+from orchestrator.studies.optimization.log import RecordLog, folder_lock, restore_non_finite
 from orchestrator.studies.optimization.parallel import worker_pool
 from orchestrator.studies.outputs import check_output_directory
 from orchestrator.studies.vehicle.cases import (
@@ -40,8 +40,6 @@ from orchestrator.studies.vehicle.figures import stop_figure
 
 LOG_NAME = "cases.jsonl"
 """The study's log, in ``<results>/vehicle/``."""
-NON_FINITE = {repr(v): v for v in (math.nan, math.inf, -math.inf)}
-"""How the log writes a non-finite float (JSON has none), and the float read back."""
 
 
 class StopLog(RecordLog):
@@ -49,7 +47,7 @@ class StopLog(RecordLog):
     ``Case.key``; a stop that did not end has NaN metrics, written as strings and read back as floats."""
 
     def _load(self, fields: dict) -> dict:
-        return super()._load({k: NON_FINITE.get(v, v) if isinstance(v, str) else v for k, v in fields.items()})
+        return super()._load(restore_non_finite(fields))
 
 
 def log_header(runner: Runner, code: str) -> dict:
