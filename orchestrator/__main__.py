@@ -17,7 +17,7 @@ from orchestrator.fmi.plant import FMUPlant
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.optimization.log import FolderInUse
 from orchestrator.studies.outputs import check_output_file
-from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
+from orchestrator.physics.parameters import PARAMETER_SETS, PROFILES, check_values, parameter_set, profile_values
 from orchestrator.physics.scenarios import SCENARIOS, scenario
 
 
@@ -39,14 +39,16 @@ class OutputWriteError(OSError):
 
 def simulate(actuator: str, set_name: str = "initial", scenario_name: str = "step",
              overrides: dict[str, float] | None = None, output: Path | None = None, plant: str = "fast",
-             show: Callable[[dict], None] | None = None) -> dict:
-    """One closed loop on ``plant`` (a key of PLANTS); writes its signals to ``output`` (CSV) when
+             show: Callable[[dict], None] | None = None, profile: str | None = None) -> dict:
+    """One closed loop on ``plant`` (a key of PLANTS); ``profile`` (a key of parameters.PROFILES, e.g. the
+    calibration 'paper-fit') changes the defaults it names, ``overrides`` win over both; writes its signals to ``output`` (CSV) when
     given and returns the metrics. Every input, the output path included, is checked before the
     run (ValueError naming what is wrong). ``show`` gets the metrics before the CSV is written; a
     write that fails raises OutputWriteError, which carries them."""
     if plant not in PLANTS:
         raise ValueError(f"unknown plant {plant!r}: choose one of {', '.join(PLANTS)}")
-    params = check_values(actuator, {**parameter_set(actuator, set_name), **(overrides or {})})
+    params = check_values(actuator, {**parameter_set(actuator, set_name), **profile_values(actuator, profile),
+                                     **(overrides or {})})
     run_scenario = scenario(scenario_name)
     if output is not None:
         check_output_file(output)
@@ -96,6 +98,8 @@ def main(argv: list[str] | None = None) -> int:
     sim.add_argument("--scenario", default="step", choices=tuple(SCENARIOS))
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="override one parameter (SI units); repeatable")
+    sim.add_argument("--profile", choices=tuple(PROFILES),
+                     help="a named calibration instead of the defaults it names (never the default)")
     sim.add_argument("--output", type=Path, help="CSV file for the recorded signals")
     sim.add_argument("--plant", default="fast", choices=tuple(PLANTS),
                      help="fast: compiled loop over the plant FMU (default); fmu: Python master over the plant "
@@ -114,8 +118,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "simulate":
             print(f"plant: {args.plant}, {PLANTS[args.plant]}", flush=True)
+            if args.profile:
+                print(f"profile: {args.profile} (a calibration, not the default): "
+                      f"{profile_values(args.actuator, args.profile) or 'no change for ' + args.actuator}", flush=True)
             simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output, args.plant,
-                     show=_print_metrics)
+                     show=_print_metrics, profile=args.profile)
         elif args.command == "optimize":
             from orchestrator.studies.optimize import run_optimizations
 

@@ -196,6 +196,35 @@ VEHICLE = (
 _TABLES = {"EHB": EHB, "EMB": EMB, "EWB": EWB, "Vehicle": VEHICLE}
 
 
+PROFILES = {
+    "paper-fit": {
+        "EHB": {"P_in": 16e6},
+        "EMB": {"x_0": 0.0},
+        "EWB": {"x_0": 0.0},
+    },
+}
+"""Named alternatives to the defaults. None is ever the default nor mixed in silently.
+
+``paper-fit`` is a **calibration**: the open constants fitted to the paper's own energies (Tables 2-3),
+per actuator, inside their physical ranges (``orchestrator.studies.reproduction.fit``, `make
+reproduce`; tests/test_reproduction.py holds it to that fit). EHB: P_in = 16 MPa, the top of the
+8-16 MPa range of brake supplies (the least RMS of log(ours/paper) over the six EHB cells; no P_in
+fits step and ramp together). EMB: no clearance (x_0 = 0; the first author's 0.15 mm is in code he
+left commented out), the reading under which the three EMB sets respond alike as Section 3 says.
+EWB: x_0 = 0, its default (any clearance raises step and ramp together, away from the paper's ramp).
+What it costs in plausibility: 16 MPa is the top of the range, and a caliper with no clearance
+drags (the paper's own equations carry one)."""
+
+
+def profile_values(actuator: str, profile: str | None) -> dict[str, float]:
+    """The values [SI] profile ``profile`` sets for ``actuator`` (empty for None or an actuator it leaves alone)."""
+    if profile is None:
+        return {}
+    if profile not in PROFILES:
+        raise ValueError(f"unknown parameter profile {profile!r}: choose one of {', '.join(PROFILES)}")
+    return dict(PROFILES[profile].get(actuator, {}))
+
+
 def parameters(model: str) -> dict[str, Parameter]:
     """All parameters of ``model`` ('EHB', 'EMB', 'EWB' or 'Vehicle'), keyed by name."""
     try:
