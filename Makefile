@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -74,6 +74,12 @@ optimize: fmus
 # Interrupted runs resume from results/vehicle/cases.jsonl.
 vehicle: fmus
 	$(PY) -m orchestrator.studies.vehicle --output results --workers $(WORKERS)
+
+# The audit of the paper's results (issue 24): every energy of Tables 2-3 and every response statement of
+# Section 3 beside ours with its cause, the open choices' sensitivity table and the paper-fit calibration:
+# results/reproduction.md (and .json); docs/reproduction.md is its committed reference copy.
+reproduce: fmus
+	$(PY) -m orchestrator.studies.reproduction --output results
 
 # The Modelica library's Icon and Diagram layers as SVG (modelica/BrakeByWire/Resources/Images).
 diagrams: $(STAMP)
