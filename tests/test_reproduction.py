@@ -120,3 +120,15 @@ def test_readme_prose_quotes_the_reference(data):
     overshoots = [data["paper_loop"][f"step EMB {s}"]["overshoot_pct"] for s in ("paper_tf", "paper_nl")]
     assert math.isinf(data["paper_loop"]["step EMB initial"]["settling_s"])
     assert f"overshoots {min(overshoots):.0f}-{max(overshoots):.0f} %" in text
+
+
+def test_simulate_takes_the_profile_by_name(capsys):
+    """`simulate --profile paper-fit` says it runs a calibration and what it changes; a wrong name is
+    refused by the parser before any run."""
+    from orchestrator.__main__ import main
+    assert main(["simulate", "--actuator", "EMB", "--set", "paper_tf", "--profile", "paper-fit"]) == 0
+    out = capsys.readouterr().out
+    assert "paper-fit (a calibration, not the default): {'x_0': 0.0}" in out
+    with pytest.raises(SystemExit) as refused:
+        main(["simulate", "--actuator", "EMB", "--profile", "paper"])
+    assert refused.value.code == 2 and "invalid choice: 'paper'" in capsys.readouterr().err
