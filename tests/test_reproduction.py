@@ -42,7 +42,8 @@ def test_reference_text_is_rendered_from_its_data(data):
 
 
 def test_readme_shows_the_reference_summary():
-    assert extract_summary((ROOT / "README.md").read_text()) == extract_summary(REFERENCE_MD.read_text())
+    assert extract_summary((ROOT / "README.md").read_text()) == extract_summary(REFERENCE_MD.read_text()), \
+        "README's reproduction summary differs from docs/reproduction.md's: copy the table between the markers"
 
 
 def test_reference_covers_every_cell_and_open_choice(data):
@@ -56,7 +57,8 @@ def test_reference_covers_every_cell_and_open_choice(data):
 def test_default_cells_recompute(data, which, cell):
     ours = run_cell(*cell)
     ref = data[which][" ".join(cell)]
-    assert ours.E_usage_J == pytest.approx(ref["E_usage_J"], rel=TOLERANCE)
+    assert ours.E_usage_J == pytest.approx(ref["E_usage_J"], rel=TOLERANCE), \
+        "the code no longer computes docs/reproduction.*: run `make reproduce`, copy results/reproduction.{md,json} there"
     assert ours.settling_s == pytest.approx(ref["settling_s"], abs=50.001e-6)   # one 20 kHz sample
 
 
@@ -116,10 +118,16 @@ def test_readme_prose_quotes_the_reference(data):
     assert f"yet their energies by {100 * drop:.0f} %" in text
     ehb = {p["values"]["P_in"]: p["ratios"] for p in data["fit"]["EHB"]["points"]}
     closest = min(ehb, key=lambda v: abs(math.log(ehb[v][0])))           # the step's initial cell alone
-    assert f"the step alone needs {closest / 1e6:g} MPa, where the ramp costs {ehb[closest][3]:.1f} times" in text
+    assert f"the initial set's step alone needs {closest / 1e6:g} MPa, where its ramp costs {ehb[closest][3]:.1f} times" in text
     overshoots = [data["paper_loop"][f"step EMB {s}"]["overshoot_pct"] for s in ("paper_tf", "paper_nl")]
     assert math.isinf(data["paper_loop"]["step EMB initial"]["settling_s"])
     assert f"overshoots {min(overshoots):.0f}-{max(overshoots):.0f} %" in text
+    # "What it reproduces (within 15 %): the EMB's optimized steps and its initial ramp, and one EHB cell
+    # of each test."
+    within = {k for k, v in data["profile"].items() if abs(v["E_usage_J"] / v["paper_J"] - 1) <= 0.15}
+    assert "What it reproduces (within 15 %): the EMB's optimized steps and its initial ramp, and one EHB" in text
+    assert within == {"step EMB paper_tf", "step EMB paper_nl", "ramp EMB initial", "step EHB paper_tf",
+                      "ramp EHB initial"}
 
 
 def test_simulate_takes_the_profile_by_name(capsys):

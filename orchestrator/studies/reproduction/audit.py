@@ -36,6 +36,8 @@ class Audit:
     """The EMB's six cells under the paper's loop (force loop from t = 0 through the clearance)."""
     no_clearance: list[CellRun]
     """The EMB's six cells with x_0 = 0."""
+    no_feedforward: list[CellRun]
+    """The EMB's and EWB's steps without the friction feed-forward."""
     statements_default: list[Statement]
     statements_profile: list[Statement]
     sensitivity: list[SensitivityRow]
@@ -48,6 +50,7 @@ class Audit:
         data = {
             "default": cells(self.default), "profile": cells(self.profile),
             "paper_loop": cells(self.paper_loop), "no_clearance": cells(self.no_clearance),
+            "no_feedforward": cells(self.no_feedforward),
             "profile_values": {a: profile_values(a, PROFILE) for a in ACTUATORS if profile_values(a, PROFILE)},
             "statements": {"default": [asdict(s) for s in self.statements_default],
                            "profile": [asdict(s) for s in self.statements_profile]},
@@ -147,17 +150,17 @@ def _causes(data: dict, fits: dict[str, list[fitting.FitPoint]]) -> dict[str, di
                             f"paper's {d['paper_J']:g} J; our run's viscous loss is {d['viscous_J']:.3g} J of "
                             f"{d['E_usage_J']:.3g} J.")
             else:
-                short = "within 15 %" if abs(ratio - 1) <= fitting.GOAL else "open (x_0 only moves it away)"
+                short = "within 15 %" if abs(ratio - 1) <= fitting.GOAL else "open (no choice fits step and ramp)"
                 rest = d["E_usage_J"] - d["copper_J"] - d["viscous_J"]
                 ewb_x0 = next(r for r in data["sensitivity"] if r["choice"] == "x_0 (EWB clearance)")
-                others = max(abs(v) for r in data["sensitivity"] if r["choice"] != "x_0 (EWB clearance)"
-                             for key, v in r["change"].items()
-                             if v is not None and not math.isnan(v) and key.split()[1:] == [a, s])
+                others = max(((r["choice"], r["label"], v) for r in data["sensitivity"]
+                              if r["choice"] != "x_0 (EWB clearance)" for key, v in r["change"].items()
+                              if key == k and v is not None and not math.isnan(v)), key=lambda x: abs(x[2]))
                 evidence = (f"copper {d['copper_J']:.3g} J, viscous {d['viscous_J']:.3g} J, rest (friction, stored, "
-                            f"inductance) {rest:.3g} J. The only open choice that moves this cell much is a clearance: "
-                            f"x_0 = {ewb_x0['label']} changes it by {_signed(ewb_x0['change'][k])}, and raises the step "
-                            f"and the ramp together, while the paper's step is above ours and its ramp below; every "
-                            f"other choice moves it by at most {100 * others:.1f} % (sensitivity table).")
+                            f"inductance) {rest:.3g} J. A clearance x_0 = {ewb_x0['label']} changes it by "
+                            f"{_signed(ewb_x0['change'][k])}, and raises the step and the ramp together, while the paper's "
+                            f"step is above ours and its ramp below; the largest change of any other choice is "
+                            f"{others[0]} = {others[1]}, {_signed(others[2])} (sensitivity table).")
         out[k] = {"short": short, "evidence": evidence}
     return out
 
@@ -233,11 +236,18 @@ def _choices_vs_paper(data: dict) -> list[str]:
         + " % (initial / TF / NL); ours with the approach "
         + " / ".join(_time(de[s]["settling_s"]) for s in PARAMETER_SETS)
         + "; with no clearance (x_0 = 0) " + " / ".join(_time(nc[s]["settling_s"]) for s in PARAMETER_SETS)
-        + ". The paper says the three EMB responses are about the same and settle around 0.2 s: only the "
-          "x_0 = 0 runs behave so. The paper's figures are therefore read as a loop without a clearance in it, "
+        + ". The paper says the three EMB responses are about the same (settling around 0.2 s): only the "
+          "x_0 = 0 runs are alike. The paper's figures are therefore read as a loop without a clearance in it, "
           "not as the paper's loop through one; the clearance x_0 = 0.15 mm comes from code the first author "
           "left commented out. Proposed default: EMB x_0 = 0 (the approach then switches itself off); until "
           "the lead adopts it the default keeps 0.15 mm and the approach, and `paper-fit` carries x_0 = 0.",
+        "**The friction feed-forward (ours).** The paper's cascade has none. Without it the steps settle in "
+        + "; ".join(f"{a} " + " / ".join(_time(data["no_feedforward"][f"step {a} {s}"]["settling_s"])
+                                         for s in PARAMETER_SETS) for a in ("EMB", "EWB"))
+        + " (initial / TF / NL; with it " + "; ".join(f"{a} " + " / ".join(_time(data["default"][f"step {a} {s}"]["settling_s"])
+                                                                         for s in PARAMETER_SETS) for a in ("EMB", "EWB"))
+        + "): without it the EWB's static friction holds its force outside +/-2 % to the end of the run, "
+          "against the paper's settled responses. Its energy effect is in the sensitivity table. Kept.",
         "**The EHB's supply pressure.** No P_in gives the paper's step and ramp together; the default keeps "
         "10 MPa inside the 8-16 MPa range of brake supplies, `paper-fit` takes the fit's value inside that range.",
         "**The EWB.** Its initial set is bounded by D_m's viscous loss (above the paper's ramp); its only "
@@ -258,9 +268,11 @@ def audit(progress=None) -> Audit:
     emb = [c for c in CELLS if c[1] == "EMB"]
     paper_loop = run_cells(Choices(approach=False), cells=emb, progress=say("paper loop"))
     no_clearance = run_cells(Choices(params={"x_0": 0.0}), cells=emb, progress=say("x_0 = 0"))
+    motor_steps = [c for c in CELLS if c[1] != "EHB" and c[0] == "step"]
+    no_feedforward = run_cells(Choices(friction_feedforward=False), cells=motor_steps, progress=say("no feed-forward"))
     rows = sensitivity(default, progress=say("sensitivity"))
     fits = {a: fitting.fit_grid(a, progress=say(f"fit {a}")) for a in fitting.FIT_GRIDS}
-    return Audit(default, profile_runs, paper_loop, no_clearance, statements(default), statements(profile_runs),
+    return Audit(default, profile_runs, paper_loop, no_clearance, no_feedforward, statements(default), statements(profile_runs),
                  rows, fits)
 
 

@@ -38,6 +38,8 @@ class Choices:
     ``approach``: False runs the paper's loop, the force loop in charge from t = 0 through the
     clearance; True (the default) closes it at the approach speed first (``discrete.ClearanceApproach``).
     ``rate`` [Hz], ``deadband`` [N] (EHB), ``ratios``: W_1, W_2, W_3 or W_EHB as ratios of omega_n.
+    ``friction_feedforward``: False drops the speed loop's friction feed-forward current (ours, not the
+    paper's; ``discrete.FrictionFeedforward``).
     """
 
     params: Mapping[str, float] = field(default_factory=dict)
@@ -45,6 +47,7 @@ class Choices:
     rate: float = CONTROL_RATE
     deadband: float = EHB_DEADBAND
     ratios: Mapping[str, float] = field(default_factory=dict)
+    friction_feedforward: bool = True
 
     def label(self) -> str:
         """A short description, e.g. 'P_in = 1.4e+07' or 'default'."""
@@ -53,6 +56,7 @@ class Choices:
         parts += [] if self.rate == CONTROL_RATE else [f"rate = {self.rate:g} Hz"]
         parts += [] if self.deadband == EHB_DEADBAND else [f"dead band = {self.deadband:g} N"]
         parts += [f"{k} = {v:g} omega_n" for k, v in self.ratios.items()]
+        parts += [] if self.friction_feedforward else ["no friction feed-forward"]
         return ", ".join(parts) or "default"
 
 
@@ -87,7 +91,7 @@ def run_choice(actuator: str, set_name: str, scenario_name: str, choices: Choice
     with filter_ratios(choices.ratios):
         controllers = sampled_controllers(design(actuator, p, checked=True), choices.rate)
     plant = kernel_plant(actuator, None)
-    problem = kernel_problem(actuator, p, sc, choices.rate, controllers, True, plant.fmu)
+    problem = kernel_problem(actuator, p, sc, choices.rate, controllers, choices.friction_feedforward, plant.fmu)
     problem.deadband = choices.deadband
     if actuator != "EHB" and not choices.approach:
         problem.approach_on = 0
