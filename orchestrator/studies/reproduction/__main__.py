@@ -19,7 +19,11 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    path = write_reproduction(directory, progress=_progress)
+    try:
+        path = write_reproduction(directory, progress=_progress)
+    except FileNotFoundError as err:        # an FMU `make fmus` has not built (the message says so)
+        print(f"\nerror: {err}", file=sys.stderr)
+        return 2
     print(f"\nwrote {path}")
     return 0
 
