@@ -43,11 +43,20 @@ def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: f
     The controllers are those closed_loop.run uses: ``sampled_controllers(design(actuator, p), rate)``
     unless ``controller_design`` is given. ValueError when a loop's order exceeds ORDERS.
     """
+    return scalar_parameters(controller_values(actuator, params, rate=rate, controller_design=controller_design,
+                                               compensate_friction=compensate_friction, checked=checked))
+
+
+def controller_values(actuator: str, params: Mapping[str, float], *, rate: float = CONTROL_RATE,
+                      controller_design: CascadeDesign | None = None,
+                      compensate_friction: bool = True, checked: bool = False) -> dict[str, float | np.ndarray]:
+    """``controller_parameters`` with each loop's A, B, C as one padded array (the Modelica block's
+    array parameters: ``A_force`` of shape (ORDERS, ORDERS), ``B_force`` and ``C_force`` of ORDERS)."""
     p = dict(params) if checked else check_values(actuator, dict(params))
     controllers = sampled_controllers(controller_design or design(actuator, p, checked=True), rate)
-    values: dict[str, float] = {"Ts": 1.0 / rate}
+    values: dict[str, float | np.ndarray] = {"Ts": 1.0 / rate}
     for controller in controllers:
-        values |= padded_matrices(controller)
+        values |= padded_arrays(controller)
     if actuator == "EHB":
         (force,) = controllers
         values |= {"k_aw_force": float(force.k_aw), "deadband": EHB_DEADBAND}
@@ -59,12 +68,16 @@ def controller_parameters(actuator: str, params: Mapping[str, float], *, rate: f
                "omega_approach": float(approach.omega_approach), "F_contact": CONTACT_FORCE,
                "approach_on": float(approach.enabled),
                "compensate_friction": float(compensate_friction)}
-    values |= {name: float(p[name]) for name in ("C", "G", "tau_s", "omega_s", "j", "K_t")}
+    values |= {name: float(p[name]) for name in FRICTION_MODEL}
     return values
 
 
-def padded_matrices(controller: SampledController) -> dict[str, float]:
-    """A, B, C, D of one loop padded to its ORDERS entry, as scalar parameter values."""
+FRICTION_MODEL = ("C", "G", "tau_s", "omega_s", "j", "K_t")
+"""The plant's friction parameters that the motor controller's feed-forward uses (the same values)."""
+
+
+def padded_arrays(controller: SampledController) -> dict[str, float | np.ndarray]:
+    """A, B, C (padded with zeros to the loop's ORDERS entry) and D of one loop, named as the block names them."""
     order, n = ORDERS[controller.name], controller.A.shape[0]
     if n > order:
         raise ValueError(f"the {controller.name} controller has order {n}, more than the {order} of the "
@@ -74,8 +87,24 @@ def padded_matrices(controller: SampledController) -> dict[str, float]:
     B, C = np.zeros(order), np.zeros(order)
     B[:n], C[:n] = controller.B, controller.C
     suffix = SUFFIX[controller.name]
-    values = {f"A_{suffix}[{i + 1},{j + 1}]": float(A[i, j]) for i in range(order) for j in range(order)}
-    values |= {f"B_{suffix}[{i + 1}]": float(B[i]) for i in range(order)}
-    values |= {f"C_{suffix}[{i + 1}]": float(C[i]) for i in range(order)}
-    values[f"D_{suffix}"] = float(controller.D)
-    return values
+    return {f"A_{suffix}": A, f"B_{suffix}": B, f"C_{suffix}": C, f"D_{suffix}": float(controller.D)}
+
+
+def padded_matrices(controller: SampledController) -> dict[str, float]:
+    """A, B, C, D of one loop padded to its ORDERS entry, as scalar parameter values."""
+    return scalar_parameters(padded_arrays(controller))
+
+
+def scalar_parameters(values: Mapping[str, float | np.ndarray]) -> dict[str, float]:
+    """Array values as the scalar parameters an FMU has (``A_force[i,j]``, ``B_force[i]``, 1-based)."""
+    out: dict[str, float] = {}
+    for name, value in values.items():
+        array = np.asarray(value, dtype=float)
+        if array.ndim == 0:
+            out[name] = float(array)
+        elif array.ndim == 1:
+            out |= {f"{name}[{i + 1}]": float(array[i]) for i in range(array.shape[0])}
+        else:
+            out |= {f"{name}[{i + 1},{j + 1}]": float(array[i, j]) for i in range(array.shape[0])
+                    for j in range(array.shape[1])}
+    return out
