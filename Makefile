@@ -5,6 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
 .PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: records ssp closed-loops guide
 
 all: fmus
 
@@ -87,6 +88,23 @@ bench: fmus
 SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
+
+# The closed loops for users (docs/using-the-fmus.md). records: BrakeByWire.ClosedLoop's design records
+# from the Python design (with our optimized sets once make optimize wrote results/table1.csv);
+# ssp: results/ssp/<actuator>_<set>_<scenario>.ssp and the sets' .ssv parameter files; guide: the
+# guide's FMU tables from the modelDescriptions; closed-loops: every closed-loop FMU against the
+# compiled loop and every SSP in libcosim against the all-FMU loop (results/closed_loop_models.csv, ssp_runs.csv).
+records: $(STAMP)
+	$(PY) -m orchestrator.fmi.records $(if $(wildcard results/table1.csv),--optimized results/table1.csv)
+
+ssp: fmus
+	$(PY) -m orchestrator.fmi.ssp --output results/ssp
+
+guide: fmus
+	$(PY) -m orchestrator.fmi.guide
+
+closed-loops: ssp
+	$(PY) -m orchestrator.studies.closed_loop_models --output results/closed_loop_models.csv --ssp results/ssp
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

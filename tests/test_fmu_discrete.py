@@ -82,7 +82,7 @@ def test_controller_fmus_build_and_validate(controllers):
         names = {v.name for v in description.modelVariables}
         if name != "ForceReference":
             assert {"A_force[1,1]", "A_force[4,4]", "B_force[4]", "C_force[1]", "force.x[4]", "Ts"} <= names, name
-    motor = {v.name: v for v in read_model_description(str(controllers["MotorController"])).modelVariables}
+    motor = {v.name: v for v in read_model_description(str(controllers["EMBController"])).modelVariables}
     assert {"A_speed[12,12]", "A_force[14,14]", "A_current[2,2]", "approach.touched_before"} <= set(motor)
     assert motor["compensate_friction"].type == "Boolean"
 
@@ -91,7 +91,7 @@ def test_array_sizes_are_constants_not_tunable_parameters(controllers):
     """The controllers' orders (n_force, n_speed, n_current) fix their matrices' sizes when the FMU is
     built: setting one afterwards would change nothing, so they are constants, and FMI tools refuse to
     set them; the matrices they size stay tunable."""
-    for name, orders in (("EHBController", ("n_force",)), ("MotorController", ("n_current", "n_speed", "n_force"))):
+    for name, orders in (("EHBController", ("n_force",)), ("EMBController", ("n_current", "n_speed", "n_force")), ("EWBController", ("n_current", "n_speed", "n_force"))):
         variables = {v.name: v for v in read_model_description(str(controllers[name])).modelVariables}
         for order in orders:
             assert (variables[order].causality, variables[order].variability) == ("local", "constant"), (name, order)

@@ -14,6 +14,7 @@ from pathlib import Path
 from threadpoolctl import threadpool_limits
 
 from orchestrator import ACTUATORS
+from orchestrator.bench.closed_loop_fmus import closed_loop_fmu_table, closed_loop_fmu_timings
 from orchestrator.bench.soak import soak, soak_in_worker, soak_table
 from orchestrator.bench.throughput import throughput, throughput_scaling
 from orchestrator.bench.timing import evaluations, fmus_from_clean, machine, master_loop_profile
@@ -93,11 +94,13 @@ def main(argv: list[str] | None = None) -> dict:
         results.update(throughput())
         results["throughput_scaling"] = throughput_scaling(results)
         results["fmus_from_clean"] = fmus_from_clean()
+        results["closed_loop_fmus"] = closed_loop_fmu_timings(args.actuators)
     if args.soak:
         results["soak"] = soak_in_worker(evaluations=args.soak)
     results["machine"] = machine()
     if not args.soak_only:
         print(table(results))
+        print("\n" + closed_loop_fmu_table(results["closed_loop_fmus"]))
     if args.soak:
         print(soak_table(results["soak"]))
     if args.json:

@@ -32,12 +32,14 @@ ACTUATOR_TARGETS = (
     Target("EWB", "BrakeByWire.Actuators.EWB"),
 )
 CONTROLLER_TARGETS = (
-    Target("MotorController", "BrakeByWire.Control.MotorController"),   # the EMB's and the EWB's cascade
-    Target("EHBController", "BrakeByWire.Control.EHBController"),
+    Target("EMBController", "BrakeByWire.ClosedLoop.Controllers.EMBController"),   # MotorController, EMB design
+    Target("EWBController", "BrakeByWire.ClosedLoop.Controllers.EWBController"),   # MotorController, EWB design
+    Target("EHBController", "BrakeByWire.ClosedLoop.Controllers.EHBController"),
     Target("ForceReference", "BrakeByWire.Control.ForceReference"),     # F_ref of the scenarios, for SSP
 )
-"""The controllers as FMUs (one per class, their matrices parameters: orchestrator.fmi.controllers)
-and the reference signal source."""
+"""The controllers as FMUs, one per actuator, whose default parameters are the cascade designed for its
+Table 1 initial set (orchestrator.fmi.records; other sets: orchestrator.fmi.controllers, or the .ssv
+files of `make ssp`), and the reference signal source."""
 VEHICLE_TARGETS = (
     Target("EHBCorner", "BrakeByWire.Vehicle.EHBCorner"),
     Target("EMBCorner", "BrakeByWire.Vehicle.EMBCorner"),
@@ -45,6 +47,16 @@ VEHICLE_TARGETS = (
 )
 """Each actuator braking the one-wheel vehicle (its inputs, outputs and parameters plus the vehicle's)."""
 DEFAULT_TARGETS = ACTUATOR_TARGETS + CONTROLLER_TARGETS + VEHICLE_TARGETS
+"""The FMUs the loops, studies and their tests use."""
+CLOSED_LOOP_TARGETS = (
+    Target("EMBClosedLoop", "BrakeByWire.ClosedLoop.EMBClosedLoop"),
+    Target("EWBClosedLoop", "BrakeByWire.ClosedLoop.EWBClosedLoop"),
+    Target("EHBClosedLoop", "BrakeByWire.ClosedLoop.EHBClosedLoop"),
+)
+"""The paper's closed loops, each one FMU for users' tools (its reference and design are parameters).
+Not in DEFAULT_TARGETS: nothing of the orchestrator runs them, and the test suite's own builds stay
+those the loops need (tests/test_closed_loop_models.py checks these in fmus/)."""
+MAKE_FMUS_TARGETS = DEFAULT_TARGETS + CLOSED_LOOP_TARGETS
 """What ``make fmus`` builds."""
 
 PYPROJECT = PACKAGE_DIRECTORY.parent / "pyproject.toml"
@@ -91,13 +103,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orchestrator.fmi.build",
                                      description="Build BrakeByWire's FMI 2.0 FMUs (Model Exchange and Co-Simulation).")
     parser.add_argument("targets", nargs="*", type=parse_target,
-                        help="NAME=Modelica.Class pairs (default: the actuators, controllers, reference and corners)")
+                        help="NAME=Modelica.Class pairs (default: the actuators, controllers, reference, corners and closed loops)")
     add_build_options(parser, FMU_DIRECTORY)
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
                         help="Modelica package directory (holding package.mo)")
     args = parser.parse_args(argv)
     return run_build(args.library, args.platforms, lambda platforms: build_all(
-        list(args.targets) or list(DEFAULT_TARGETS), args.library, args.output, args.compiler, platforms))
+        list(args.targets) or list(MAKE_FMUS_TARGETS), args.library, args.output, args.compiler, platforms))
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -24,8 +24,11 @@ from orchestrator.physics.parameters import check_values
 CONTROLLER_CLASSES = {"EMB": "BrakeByWire.Control.MotorController", "EWB": "BrakeByWire.Control.MotorController",
                       "EHB": "BrakeByWire.Control.EHBController"}
 """Modelica class of each actuator's controller."""
-CONTROLLER_FMUS = {"EMB": "MotorController", "EWB": "MotorController", "EHB": "EHBController"}
-"""Controller FMU (fmus/<name>.fmu) of each actuator."""
+CONTROLLER_FMUS = {"EMB": "EMBController", "EWB": "EWBController", "EHB": "EHBController"}
+"""Controller FMU (fmus/<name>.fmu) of each actuator: its CONTROLLER_CLASSES block with the actuator's
+initial design as defaults."""
+CONTROLLER_MODELS = {actuator: f"BrakeByWire.ClosedLoop.Controllers.{name}" for actuator, name in CONTROLLER_FMUS.items()}
+"""Modelica class (the FMU's modelName) of each controller FMU."""
 CONTROLLER_INPUTS = {"EMB": ("F_cl", "omega_m", "I_m"), "EWB": ("F_cl", "omega_m", "I_m"), "EHB": ("F_cl",)}
 """Plant measurements fed to the controller FMU (same names on the plant FMU); F_ref comes from the scenario."""
 ORDERS = {"current": 2, "speed": 12, "force": 14, "clamp force": 4}

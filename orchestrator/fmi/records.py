@@ -26,7 +26,8 @@ from typing import Mapping
 import numpy as np
 
 from orchestrator import ACTUATORS
-from orchestrator.fmi.controllers import CONTROLLER_CLASSES, FRICTION_MODEL, ORDERS, SUFFIX, controller_values
+from orchestrator.fmi.controllers import (
+    CONTROLLER_CLASSES, FRICTION_MODEL, ORDERS, SUFFIX, controller_values, scalar_parameters)
 from orchestrator.paths import MODELICA_DIRECTORY
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
 
@@ -130,6 +131,15 @@ def check_record(actuator: str, set_name: str, values: Mapping[str, object]) -> 
                              f"(orchestrator.fmi.controllers.ORDERS)")
 
 
+def closed_loop_start_values(actuator: str, params: Mapping[str, float], set_name: str = "design") -> dict[str, float]:
+    """The closed-loop FMU's design parameters (``design.A_force[1,1]``, ``design.K_t``, ...; Booleans as
+    0/1) for physical parameters ``params``: what selects a set in ``fmus/<actuator>ClosedLoop.fmu``."""
+    values = design_values(actuator, params, set_name)
+    booleans = {name: float(value) for name, value in values.items() if isinstance(value, bool)}
+    arrays = {name: value for name, value in values.items() if not isinstance(value, bool)}
+    return {f"design.{name}": value for name, value in (scalar_parameters(arrays) | booleans).items()}
+
+
 def optimized_sets(table1_csv: Path) -> dict[str, dict[str, dict[str, float]]]:
     """Our optimized sets from make optimize's ``table1.csv``: {actuator: {set: parameter values}}."""
     import pandas as pd
@@ -190,6 +200,8 @@ def base_record(actuator: str) -> str:
 
 def set_record(actuator: str, set_name: str, values: Mapping[str, object]) -> str:
     """``Designs.<actuator><Set>``: the base record with one set's values."""
+    if set_name not in SET_CLASS_SUFFIX:
+        raise ValueError(f"unknown parameter set {set_name!r}: choose one of {', '.join(SET_CLASS_SUFFIX)}")
     check_record(actuator, set_name, values)
     name = f"{actuator}{SET_CLASS_SUFFIX[set_name]}"
     return _extends_class("record", "Designs", name, f"BrakeByWire.ClosedLoop.BaseClasses.{actuator}Design",

@@ -16,11 +16,20 @@ Communication in libcosim's fixed-step algorithm is Jacobi: all FMUs step from t
 are copied to inputs. The controller's output read at t_k is therefore computed from the
 measurements of t_(k-1) (its state x_k is current), where ``fmu_loop.run`` sets the measurements of
 t_k first; the feed-through D e of each loop lags one sample (50 us). tests/test_fmu_loop.py states
-how much that moves the clamp force.
+how much that moves the clamp force; ``JACOBI_TOLERANCE`` is what it allows.
+
+``write_all`` (``make ssp``: ``python -m orchestrator.fmi.ssp [--output results/ssp]``) writes
+``<actuator>_<set>_<scenario>.ssp`` for Table 1's sets and both scenarios, and beside them the parameter
+files a user applies to the FMUs of ``make fmus`` alone: ``<actuator>_<set>_controller.ssv`` (the
+controller FMU ``fmus/<actuator>Controller.fmu``: the set's designed coefficients) and
+``<actuator>_<set>_closed_loop.ssv`` (the closed-loop FMU ``fmus/<actuator>ClosedLoop.fmu``: its
+``design.*`` parameters).
 """
 
 from __future__ import annotations
 
+import argparse
+import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -32,9 +41,10 @@ from fmpy import read_model_description
 from orchestrator.control.discrete import CONTROL_RATE
 from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY, fmu_path
-from orchestrator.physics.parameters import check_values
+from orchestrator.fmi.records import closed_loop_start_values
+from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 from orchestrator.physics.plant_signals import plant_units
-from orchestrator.physics.scenarios import Scenario
+from orchestrator.physics.scenarios import SCENARIOS, Scenario
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -44,6 +54,12 @@ PLANT, CONTROLLER, REFERENCE = "plant", "controller", "reference"
 """Component names in the SSD."""
 REFERENCE_FMU = "ForceReference"
 """fmus/ForceReference.fmu (BrakeByWire.Control.ForceReference, `make fmus`)."""
+SSP_DIRECTORY = Path("results") / "ssp"
+"""Where ``make ssp`` writes."""
+JACOBI_TOLERANCE = {"EHB": 1e-2, "EMB": 1e-5, "EWB": 2e-4}
+"""Largest deviation of libcosim's run from ``fmu_loop.run``'s, F_cl and E_usage as fractions of their peak:
+the one-sample lag of the Jacobi exchange (measured in tests/test_fmu_loop.py, about ten times the largest
+there per actuator)."""
 
 
 def export_ssp(actuator: str, params: Mapping[str, float], scenario: Scenario, destination: Path, *,
@@ -160,3 +176,64 @@ def _parameter_set(name: str, values: Mapping[str, float], types: dict[str, str]
             ET.SubElement(element, f"{{{SSV}}}Real", {"value": repr(float(value))})
     ET.indent(root)
     return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8") + b"\n"
+
+
+def parameter_file(values: Mapping[str, float], fmu: Path, name: str) -> bytes:
+    """An SSV parameter set named ``name`` of ``values`` for ``fmu``; ValueError for a name ``fmu`` does not have."""
+    return _parameter_set(name, values, _types(fmu))
+
+
+def write_parameter_files(actuator: str, set_name: str, directory: Path, *,
+                          fmu_directory: Path = FMU_DIRECTORY) -> list[Path]:
+    """``<actuator>_<set>_controller.ssv`` and ``<actuator>_<set>_closed_loop.ssv`` under ``directory``."""
+    params = check_values(actuator, parameter_set(actuator, set_name))
+    files = {"controller": (controller_parameters(actuator, params, checked=True), CONTROLLER_FMUS[actuator]),
+             "closed_loop": (closed_loop_start_values(actuator, params, set_name), f"{actuator}ClosedLoop")}
+    paths = []
+    for kind, (values, fmu) in files.items():
+        path = Path(directory) / f"{actuator}_{set_name}_{kind}.ssv"
+        path.write_bytes(parameter_file(values, fmu_path(fmu, fmu_directory), f"{actuator}_{set_name}"))
+        paths.append(path)
+    return paths
+
+
+def write_all(directory: Path = SSP_DIRECTORY, sets=PARAMETER_SETS, scenarios=tuple(SCENARIOS), *,
+              actuators=("EHB", "EMB", "EWB"), fmu_directory: Path = FMU_DIRECTORY) -> list[Path]:
+    """`make ssp`: every actuator's ``<actuator>_<set>_<scenario>.ssp`` and its parameter files."""
+    unknown = sorted(set(sets) - set(PARAMETER_SETS)) + sorted(set(scenarios) - set(SCENARIOS))
+    if unknown:
+        raise ValueError(f"unknown set or scenario {unknown}: the sets are {', '.join(PARAMETER_SETS)}, "
+                         f"the scenarios {', '.join(SCENARIOS)}")
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for actuator in actuators:
+        for set_name in sets:
+            for scenario in scenarios:
+                paths.append(export_ssp(actuator, parameter_set(actuator, set_name), SCENARIOS[scenario],
+                                        directory / f"{actuator}_{set_name}_{scenario}.ssp",
+                                        fmu_directory=fmu_directory))
+            paths += write_parameter_files(actuator, set_name, directory, fmu_directory=fmu_directory)
+    return paths
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`make ssp`."""
+    parser = argparse.ArgumentParser(prog="python -m orchestrator.fmi.ssp",
+                                     description="Write the closed loops of Table 1's sets as SSP archives and "
+                                                 "the sets' parameter files for the controller and closed-loop FMUs.")
+    parser.add_argument("--output", type=Path, default=SSP_DIRECTORY)
+    parser.add_argument("--fmus", type=Path, default=FMU_DIRECTORY, help="the directory of make fmus")
+    parser.add_argument("--sets", nargs="+", default=list(PARAMETER_SETS), metavar="SET")
+    args = parser.parse_args(argv)
+    try:
+        paths = write_all(args.output, args.sets, fmu_directory=args.fmus)
+    except (ValueError, FileNotFoundError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {len(paths)} files to {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

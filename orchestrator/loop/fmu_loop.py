@@ -4,7 +4,7 @@ A fixed-step co-simulation master (Jacobi order with the controller's outputs al
 inputs): at each communication point t_k = k h (h = 1/rate, 50 us) it reads the plant FMU's
 measurements, sets them and F_ref(t_k) as the controller FMU's inputs, reads the controller's
 outputs u_k = C x_k + D e_k (limited), sets them as the plant's inputs, records the row and advances
-both FMUs by h. The controller FMU (``fmus/MotorController.fmu`` or ``fmus/EHBController.fmu``,
+both FMUs by h. The controller FMU (``fmus/<actuator>Controller.fmu``,
 ``make fmus``) updates its discrete states at its sample ticks t_(k+1) from the values held over
 [t_k, t_(k+1)), so the sequence is that of ``closed_loop.run``'s Python controllers; its matrices and
 limits are the parameters ``controller_parameters`` gives for the physical parameter set.
@@ -26,7 +26,7 @@ from fmpy.fmi2 import fmi2Boolean, fmi2ValueReference
 from orchestrator import ACTUATORS
 from orchestrator.control.discrete import CONTROL_RATE
 from orchestrator.errors import IntegrationError
-from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
+from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, CONTROLLER_MODELS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY, FMUPlant, FMUSlave, fmu_path
 from orchestrator.loop.frame import ClosedLoopRun, frame_columns, internal_units
 from orchestrator.loop.master import WALL_BUDGET, FailureWords, RowSignals, run_master
@@ -40,7 +40,7 @@ class ControllerFMU:
 
     def __init__(self, actuator: str, fmu: Path):
         self.actuator = actuator
-        self.fmu = FMUSlave(fmu, f"{actuator}_controller", f"BrakeByWire.Control.{CONTROLLER_FMUS[actuator]}")
+        self.fmu = FMUSlave(fmu, f"{actuator}_controller", CONTROLLER_MODELS[actuator])
         self.types = {v.name: v.type for v in self.fmu.description.modelVariables}
         self.input_names = ["F_ref", *CONTROLLER_INPUTS[actuator]]
         self.output_names = [name for name, _ in plant_units(actuator, "inputs") + internal_units(actuator)]

@@ -2,7 +2,8 @@ within BrakeByWire.ClosedLoop;
 model EHBClosedLoop "EHB under its force loop and the valve logic of Fig. 5, following the paper's step or ramp"
   extends BrakeByWire.Icons.Example;
   parameter BrakeByWire.ClosedLoop.BaseClasses.EHBDesign design = BrakeByWire.ClosedLoop.Designs.EHBInitial()
-    "Physical parameters and designed controller (a record of ClosedLoop.Designs)" annotation (Dialog(group="Design"));
+    "Physical parameters and designed controller (a record of ClosedLoop.Designs)"
+    annotation (Dialog(group="Design"), Placement(transformation(extent={{-90,76},{-70,96}})));
   parameter BrakeByWire.Units.Force F_target = 10e3 "Final clamp force of the reference" annotation (Dialog(group="Reference"));
   parameter BrakeByWire.Units.ForceRate rate(min=0) = 0 "Ramp rate of the reference (0: the step at t = 0; 10e3: the paper's ramp)"
     annotation (Dialog(group="Reference"));
@@ -33,21 +34,33 @@ model EHBClosedLoop "EHB under its force loop and the valve logic of Fig. 5, fol
   BrakeByWire.Interfaces.RealOutput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{100,-57},{120,-37}})));
 equation
-  connect(reference.F_ref, sampleReference.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sampleReference.y, controller.F_ref) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(ehb.F_cl, sample_F_cl.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sample_F_cl.y, controller.F_cl) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.u_b, ehb.u_b) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.u_d, ehb.u_d) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(ehb.F_cl, F_cl) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(ehb.P_usage, P_usage) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(ehb.E_usage, E_usage) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(ehb.P_cyl, P_cyl) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.u_b, u_b) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.u_d, u_d) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(reference.F_ref, F_ref) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
+  connect(reference.F_ref, sampleReference.u) annotation (Line(points={{-69,60},{-62,60}}, color={0,0,127}));
+  connect(sampleReference.y, controller.F_ref) annotation (Line(points={{-39,60},{-31.5,60},{-31.5,12},{-24,12}}, color={0,0,127}));
+  connect(ehb.F_cl, sample_F_cl.u) annotation (Line(points={{82,12},{88,12},{88,-84},{-68,-84},{-68,20},{-62,20}}, color={0,0,127}));
+  connect(sample_F_cl.y, controller.F_cl) annotation (Line(points={{-39,20},{-31.5,20},{-31.5,-12},{-24,-12}}, color={0,0,127}));
+  connect(controller.u_b, ehb.u_b) annotation (Line(points={{22,12},{36,12}}, color={0,0,127}));
+  connect(controller.u_d, ehb.u_d) annotation (Line(points={{22,0},{32,0},{32,-4},{36,-4}}, color={0,0,127}));
+  connect(ehb.F_cl, F_cl) annotation (Line(points={{82,12},{96,12},{96,85},{110,85}}, color={0,0,127}));
+  connect(ehb.P_usage, P_usage) annotation (Line(points={{82,6},{96,6},{96,63},{110,63}}, color={0,0,127}));
+  connect(ehb.E_usage, E_usage) annotation (Line(points={{82,0},{96,0},{96,41},{110,41}}, color={0,0,127}));
+  connect(ehb.P_cyl, P_cyl) annotation (Line(points={{82,-6},{96,-6},{96,19},{110,19}}, color={0,0,127}));
+  connect(controller.u_b, u_b) annotation (Line(points={{22,12},{69,12},{69,-3},{110,-3}}, color={0,0,127}));
+  connect(controller.u_d, u_d) annotation (Line(points={{22,0},{69,0},{69,-25},{110,-25}}, color={0,0,127}));
+  connect(reference.F_ref, F_ref) annotation (Line(points={{-69,60},{20.5,60},{20.5,-47},{110,-47}}, color={0,0,127}));
   annotation (experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=5e-5),
     Documentation(info="<html>
-INFO
+<p>The paper's EHB experiment (Figures 12-13, Tables 2-3): <code>Actuators.EHB</code> under
+<code>Control.EHBController</code> (the force loop with its anti-windup, the build valve's duty ratio limited
+to [0, 1] and the valve logic of Fig. 5: <code>u_d = 1 - u_b</code>, both closed in the 100 N dead band),
+following <code>Control.ForceReference</code>.</p>
+<p>Set <code>rate = 0</code> (default) for the 10 kN step at t = 0, <code>rate = 10e3</code> for the paper's
+10 kN/s ramp; <code>F_target</code> is the final force. <code>design</code> is the parameter set: a record of
+<code>ClosedLoop.Designs</code> (default <code>Designs.EHBInitial()</code>, Table 1's initial set; e.g.
+<code>design = BrakeByWire.ClosedLoop.Designs.EHBPaperNL()</code> for the paper's nonlinear-model optimum).
+The experiment annotation runs 2 s with an output interval of one control sample (50 us).</p>
+<p>The controller samples at 20 kHz; the <code>Sampler</code> blocks hold the reference and the measurements
+over each sample, so the commands are held too, as in <code>orchestrator.loop.fastloop</code>. Built by
+<code>make fmus</code> as <code>fmus/EHBClosedLoop.fmu</code>; <code>make closed-loops</code> compares its step and
+ramp with <code>fastloop.run</code> for every set (energy, peak power, settling time, overshoot).</p>
 </html>"));
 end EHBClosedLoop;

@@ -2,7 +2,8 @@ within BrakeByWire.ClosedLoop;
 model EMBClosedLoop "EMB under its cascade of Fig. 3 (force, speed and current loops, friction feed-forward, clearance approach), following the paper's step or ramp"
   extends BrakeByWire.Icons.Example;
   parameter BrakeByWire.ClosedLoop.BaseClasses.EMBDesign design = BrakeByWire.ClosedLoop.Designs.EMBInitial()
-    "Physical parameters and designed controller (a record of ClosedLoop.Designs)" annotation (Dialog(group="Design"));
+    "Physical parameters and designed controller (a record of ClosedLoop.Designs)"
+    annotation (Dialog(group="Design"), Placement(transformation(extent={{-90,76},{-70,96}})));
   parameter BrakeByWire.Units.Force F_target = 10e3 "Final clamp force of the reference" annotation (Dialog(group="Reference"));
   parameter BrakeByWire.Units.ForceRate rate(min=0) = 0 "Ramp rate of the reference (0: the step at t = 0; 10e3: the paper's ramp)"
     annotation (Dialog(group="Reference"));
@@ -37,24 +38,36 @@ model EMBClosedLoop "EMB under its cascade of Fig. 3 (force, speed and current l
   BrakeByWire.Interfaces.RealOutput F_ref(unit="N") "Clamp-force reference"
     annotation (Placement(transformation(extent={{100,-57},{120,-37}})));
 equation
-  connect(reference.F_ref, sampleReference.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sampleReference.y, controller.F_ref) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.F_cl, sample_F_cl.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sample_F_cl.y, controller.F_cl) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.omega_m, sample_omega_m.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sample_omega_m.y, controller.omega_m) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.I_m, sample_I_m.u) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(sample_I_m.y, controller.I_m) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.V_in, emb.V_in) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.F_cl, F_cl) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.P_usage, P_usage) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.E_usage, E_usage) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.I_m, I_m) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(emb.omega_m, omega_m) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(controller.V_in, V_in) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
-  connect(reference.F_ref, F_ref) annotation (Line(points={{0,0},{0,0}}, color={0,0,127}));
+  connect(reference.F_ref, sampleReference.u) annotation (Line(points={{-69,60},{-62,60}}, color={0,0,127}));
+  connect(sampleReference.y, controller.F_ref) annotation (Line(points={{-39,60},{-31.5,60},{-31.5,16},{-24,16}}, color={0,0,127}));
+  connect(emb.F_cl, sample_F_cl.u) annotation (Line(points={{82,12},{88,12},{88,-84},{-68,-84},{-68,20},{-62,20}}, color={0,0,127}));
+  connect(sample_F_cl.y, controller.F_cl) annotation (Line(points={{-39,20},{-31.5,20},{-31.5,6},{-24,6}}, color={0,0,127}));
+  connect(emb.omega_m, sample_omega_m.u) annotation (Line(points={{82,-12},{90,-12},{90,-88},{-70,-88},{-70,-20},{-62,-20}}, color={0,0,127}));
+  connect(sample_omega_m.y, controller.omega_m) annotation (Line(points={{-39,-20},{-31.5,-20},{-31.5,-6},{-24,-6}}, color={0,0,127}));
+  connect(emb.I_m, sample_I_m.u) annotation (Line(points={{82,-6},{92,-6},{92,-92},{-72,-92},{-72,-60},{-62,-60}}, color={0,0,127}));
+  connect(sample_I_m.y, controller.I_m) annotation (Line(points={{-39,-60},{-31.5,-60},{-31.5,-16},{-24,-16}}, color={0,0,127}));
+  connect(controller.V_in, emb.V_in) annotation (Line(points={{22,-12},{32,-12},{32,0},{36,0}}, color={0,0,127}));
+  connect(emb.F_cl, F_cl) annotation (Line(points={{82,12},{96,12},{96,85},{110,85}}, color={0,0,127}));
+  connect(emb.P_usage, P_usage) annotation (Line(points={{82,6},{96,6},{96,63},{110,63}}, color={0,0,127}));
+  connect(emb.E_usage, E_usage) annotation (Line(points={{82,0},{96,0},{96,41},{110,41}}, color={0,0,127}));
+  connect(emb.I_m, I_m) annotation (Line(points={{82,-6},{96,-6},{96,19},{110,19}}, color={0,0,127}));
+  connect(emb.omega_m, omega_m) annotation (Line(points={{82,-12},{96,-12},{96,-3},{110,-3}}, color={0,0,127}));
+  connect(controller.V_in, V_in) annotation (Line(points={{22,-12},{69,-12},{69,-25},{110,-25}}, color={0,0,127}));
+  connect(reference.F_ref, F_ref) annotation (Line(points={{-69,60},{20.5,60},{20.5,-47},{110,-47}}, color={0,0,127}));
   annotation (experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=5e-5),
     Documentation(info="<html>
-INFO
+<p>The paper's EMB experiment (Figures 8-9, Tables 2-3): <code>Actuators.EMB</code> under
+<code>Control.MotorController</code> (force, speed and current loops with their limits of 42 V and 25 A and
+anti-windup, the LuGre friction feed-forward, and the clearance approach at a fixed pad speed until first
+contact), following <code>Control.ForceReference</code>.</p>
+<p>Set <code>rate = 0</code> (default) for the 10 kN step at t = 0, <code>rate = 10e3</code> for the paper's
+10 kN/s ramp; <code>F_target</code> is the final force. <code>design</code> is the parameter set: a record of
+<code>ClosedLoop.Designs</code> (default <code>Designs.EMBInitial()</code>, Table 1's initial set; e.g.
+<code>design = BrakeByWire.ClosedLoop.Designs.EMBPaperNL()</code> for the paper's nonlinear-model optimum).
+The experiment annotation runs 2 s with an output interval of one control sample (50 us).</p>
+<p>The controller samples at 20 kHz; the <code>Sampler</code> blocks hold the reference and the measurements
+over each sample, so the commands are held too, as in <code>orchestrator.loop.fastloop</code>. Built by
+<code>make fmus</code> as <code>fmus/EMBClosedLoop.fmu</code>; <code>make closed-loops</code> compares its step and
+ramp with <code>fastloop.run</code> for every set (energy, peak power, settling time, overshoot).</p>
 </html>"));
 end EMBClosedLoop;
