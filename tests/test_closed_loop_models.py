@@ -19,7 +19,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.ssp.ssd import read_ssv
 
-from orchestrator.fmi import guide, records, ssp
+from orchestrator.fmi import build, guide, records, ssp
 from orchestrator.fmi.build import CLOSED_LOOP_TARGETS, CONTROLLER_TARGETS
 from orchestrator.fmi.controllers import CONTROLLER_FMUS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY
@@ -167,3 +167,32 @@ def test_an_optimization_table_without_our_sets_is_refused(tmp_path):
         records.optimized_sets(table)
     with pytest.raises(FileNotFoundError, match="make optimize"):
         records.optimized_sets(tmp_path / "none.csv")
+
+
+def test_a_hand_edited_record_of_the_wrong_order_is_refused_before_make_fmus_compiles(tmp_path):
+    """The compiler would say only 'expression shape mismatch'; make fmus names the record and the field."""
+    assert records.record_problems() == []
+    library = tmp_path / "BrakeByWire"
+    (library / "ClosedLoop" / "Designs").mkdir(parents=True)
+    (library / "package.mo").write_text("package BrakeByWire\nend BrakeByWire;\n")
+    committed = records.CLOSED_LOOP_DIRECTORY / "Designs" / "EHBInitial.mo"
+    name, actuator, values = records.read_record(committed)
+    assert (name, actuator, values["A_force"].shape, values["deadband"]) == ("EHBInitial", "EHB", (4, 4), 100.0)
+    text = committed.read_text()
+    rows = re.search(r"A_force=(\{\{.*\}\}),", text)[1]
+    smaller = records.literal(np.asarray(values["A_force"])[:3, :3])
+    (library / "ClosedLoop" / "Designs" / "EHBInitial.mo").write_text(text.replace(rows, smaller))
+    (problem,) = records.record_problems(library / "ClosedLoop")
+    assert "record EHBInitial: A_force has shape (3, 3)" in problem and "(4, 4)" in problem
+    assert build.main(["--library", str(library), "--output", str(tmp_path / "fmus"),
+                       "EHBClosedLoop=BrakeByWire.ClosedLoop.EHBClosedLoop"]) == 1
+    assert not (tmp_path / "fmus").exists()
+
+
+def test_our_optimized_sets_become_records(tmp_path):
+    table = tmp_path / "table1.csv"
+    table.write_text("actuator,parameter,ours_tf,ours_nl\nEMB,K_t,0.1,0.2\nEMB,J_m,1e-4,2e-4\n")
+    sets = records.optimized_sets(table)
+    assert sets["EMB"]["ours_nl"] == parameter_set("EMB", "initial") | {"K_t": 0.2, "J_m": 2e-4}
+    text = records.set_record("EMB", "ours_nl", records.design_values("EMB", sets["EMB"]["ours_nl"], "ours_nl"))
+    assert "record EMBOursNL " in text and "    K_t=0.2,\n" in text and "    J_m=0.0002,\n" in text

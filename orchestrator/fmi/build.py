@@ -21,7 +21,7 @@ from modelica_compiler import build_all as compiler_build_all
 from modelica_compiler import build_fmus as compiler_build_fmus
 from modelica_compiler import build_target as compiler_build_target
 from modelica_compiler.cli import add_build_options, parse_target, run_build
-from orchestrator.fmi import documentation
+from orchestrator.fmi import documentation, records
 from orchestrator.paths import FMU_DIRECTORY, MODELICA_DIRECTORY, PACKAGE_DIRECTORY
 
 ACTUATOR_LIBRARY = MODELICA_DIRECTORY / "BrakeByWire"
@@ -108,8 +108,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--library", type=Path, default=ACTUATOR_LIBRARY,
                         help="Modelica package directory (holding package.mo)")
     args = parser.parse_args(argv)
+    targets = list(args.targets) or list(MAKE_FMUS_TARGETS)
+    if any(t.class_name.startswith("BrakeByWire.ClosedLoop.") for t in targets):
+        problems = records.record_problems(args.library / "ClosedLoop")
+        for problem in problems:                      # refused before a compiler runs: it would say less
+            print(f"error: {problem}", file=sys.stderr)
+        if problems:
+            return 1
     return run_build(args.library, args.platforms, lambda platforms: build_all(
-        list(args.targets) or list(MAKE_FMUS_TARGETS), args.library, args.output, args.compiler, platforms))
+        targets, args.library, args.output, args.compiler, platforms))
 
 if __name__ == "__main__":
     sys.exit(main())

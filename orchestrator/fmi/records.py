@@ -18,6 +18,9 @@ writes) also our optimized sets ``ours_tf`` and ``ours_nl``.
 from __future__ import annotations
 
 import argparse
+import ast
+import functools
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -75,8 +78,10 @@ class Field:
     group: str
 
 
-def record_fields(actuator: str) -> list[Field]:
-    """The fields of ``BaseClasses.<actuator>Design``: the plant's parameters, then the controller's."""
+@functools.cache
+def record_fields(actuator: str) -> tuple[Field, ...]:
+    """The fields of ``BaseClasses.<actuator>Design``: the plant's parameters, then the controller's
+    (those ``controller_values`` gives for the initial set: the same for every set)."""
     fields = [Field(p.name, p.unit, (), p.description, "Plant") for p in parameters(actuator).values()]
     orders = {SUFFIX[loop]: order for loop, order in ORDERS.items() if _has_loop(actuator, loop)}
     for name in controller_values(actuator, parameter_set(actuator, "initial")):
@@ -93,7 +98,7 @@ def record_fields(actuator: str) -> list[Field]:
         else:
             unit, description = _FIELD_UNITS[name]
             fields.append(Field(name, unit, (), description, "Controller"))
-    return fields
+    return tuple(fields)
 
 
 def _has_loop(actuator: str, loop: str) -> bool:
@@ -110,15 +115,19 @@ def design_values(actuator: str, params: Mapping[str, float], set_name: str = "d
     values: dict[str, object] = dict(p)
     values |= {k: v for k, v in controller_values(actuator, p, checked=True).items() if k not in FRICTION_MODEL}
     values |= {f.name: bool(values[f.name]) for f in record_fields(actuator) if f.unit is None}
-    check_record(actuator, set_name, values)
+    check_record(actuator, record_name(actuator, set_name), values)
     return values
 
 
-def check_record(actuator: str, set_name: str, values: Mapping[str, object]) -> None:
-    """ValueError naming the record and field when ``values`` do not fit ``BaseClasses.<actuator>Design``:
+def record_name(actuator: str, set_name: str) -> str:
+    """The Designs record of a set (``EMBPaperTF``); a set of one's own keeps its name."""
+    return f"{actuator}{SET_CLASS_SUFFIX.get(set_name, set_name)}"
+
+
+def check_record(actuator: str, record: str, values: Mapping[str, object]) -> None:
+    """ValueError naming ``record`` and the field when ``values`` do not fit ``BaseClasses.<actuator>Design``:
     a field missing or unknown, or a matrix whose size is not the controller block's order."""
     fields = {f.name: f for f in record_fields(actuator)}
-    record = f"{actuator}{SET_CLASS_SUFFIX.get(set_name, set_name)}"
     missing, unknown = sorted(set(fields) - set(values)), sorted(set(values) - set(fields))
     if missing or unknown:
         raise ValueError(f"record {record}: fields missing {missing[:5]}, unknown {unknown[:5]}; "
@@ -202,8 +211,8 @@ def set_record(actuator: str, set_name: str, values: Mapping[str, object]) -> st
     """``Designs.<actuator><Set>``: the base record with one set's values."""
     if set_name not in SET_CLASS_SUFFIX:
         raise ValueError(f"unknown parameter set {set_name!r}: choose one of {', '.join(SET_CLASS_SUFFIX)}")
-    check_record(actuator, set_name, values)
-    name = f"{actuator}{SET_CLASS_SUFFIX[set_name]}"
+    name = record_name(actuator, set_name)
+    check_record(actuator, name, values)
     return _extends_class("record", "Designs", name, f"BrakeByWire.ClosedLoop.BaseClasses.{actuator}Design",
                           f"{actuator}, {SET_TITLES[set_name]}, with the cascade designed for it", values,
                           [f.name for f in record_fields(actuator)],
@@ -242,6 +251,45 @@ _ICON = ("    Icon(graphics={{Rectangle(extent={{{{-100,60}},{{100,-60}}}}, line
          "fillPattern=FillPattern.Solid),\n"
          "                   Text(extent={{{{-150,110}},{{150,70}}}}, textString=\"%name\", lineColor={{0,0,255}}),\n"
          "                   Text(extent={{{{-90,40}},{{90,-40}}}}, textString=\"{text}\", lineColor={{0,0,0}})}})")
+
+
+_RECORD = re.compile(r"^record (\w+) .*?^  extends BrakeByWire\.ClosedLoop\.BaseClasses\.(\w+)Design\((.*?)\);",
+                     re.MULTILINE | re.DOTALL)
+_MODIFIER = re.compile(r"^\s*(\w+)=(.*?),?$", re.MULTILINE)
+
+
+def read_record(path: Path) -> tuple[str, str, dict[str, object]]:
+    """(record name, actuator, field values) of a Designs record in the form ``set_record`` writes;
+    ValueError naming the file for another form."""
+    match = _RECORD.search(Path(path).read_text())
+    if match is None or match[2] not in ACTUATORS:
+        raise ValueError(f"{path}: not a design record (record NAME extends "
+                         f"BrakeByWire.ClosedLoop.BaseClasses.<EHB|EMB|EWB>Design(...))")
+    values: dict[str, object] = {}
+    for name, text in _MODIFIER.findall(match[3]):
+        python = text.replace("{", "[").replace("}", "]").replace("true", "True").replace("false", "False")
+        try:
+            value = ast.literal_eval(python)
+        except (ValueError, SyntaxError):
+            raise ValueError(f"{path}: record {match[1]}: {name} = {text} is not a number, Boolean or array of "
+                             "numbers") from None
+        values[name] = value if isinstance(value, bool) else np.asarray(value, dtype=float)
+    return match[1], match[2], values
+
+
+def record_problems(directory: Path = CLOSED_LOOP_DIRECTORY) -> list[str]:
+    """What is wrong with the design records under ``directory/Designs`` (their fields and matrix sizes
+    against the controller blocks' orders), one message per record; empty when all fit."""
+    problems = []
+    for path in sorted((Path(directory) / "Designs").glob("*.mo")):
+        if path.name == "package.mo":
+            continue
+        try:
+            name, actuator, values = read_record(path)
+            check_record(actuator, name, values)
+        except ValueError as err:
+            problems.append(f"{path}: {err}")
+    return problems
 
 
 def generated_files(table1_csv: Path | None = None) -> dict[str, str]:

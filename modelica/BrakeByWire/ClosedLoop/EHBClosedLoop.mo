@@ -1,8 +1,7 @@
 within BrakeByWire.ClosedLoop;
 model EHBClosedLoop "EHB under its force loop and the valve logic of Fig. 5, following the paper's step or ramp"
   extends BrakeByWire.Icons.Example;
-  parameter BrakeByWire.ClosedLoop.BaseClasses.EHBDesign design = BrakeByWire.ClosedLoop.Designs.EHBInitial()
-    "Physical parameters and designed controller (a record of ClosedLoop.Designs)"
+  parameter BrakeByWire.ClosedLoop.BaseClasses.EHBDesign design = BrakeByWire.ClosedLoop.Designs.EHBInitial() "Physical parameters and designed controller (a record of ClosedLoop.Designs)"
     annotation (Dialog(group="Design"), Placement(transformation(extent={{-90,76},{-70,96}})));
   parameter BrakeByWire.Units.Force F_target = 10e3 "Final clamp force of the reference" annotation (Dialog(group="Reference"));
   parameter BrakeByWire.Units.ForceRate rate(min=0) = 0 "Ramp rate of the reference (0: the step at t = 0; 10e3: the paper's ramp)"
@@ -48,6 +47,7 @@ equation
   connect(controller.u_d, u_d) annotation (Line(points={{22,0},{69,0},{69,-25},{110,-25}}, color={0,0,127}));
   connect(reference.F_ref, F_ref) annotation (Line(points={{-69,60},{20.5,60},{20.5,-47},{110,-47}}, color={0,0,127}));
   annotation (experiment(StartTime=0, StopTime=2, Tolerance=1e-6, Interval=5e-5),
+    Icon(graphics={Text(extent={{-150,150},{150,110}}, textString="%name", lineColor={0,0,255})}),
     Documentation(info="<html>
 <p>The paper's EHB experiment (Figures 12-13, Tables 2-3): <code>Actuators.EHB</code> under
 <code>Control.EHBController</code> (the force loop with its anti-windup, the build valve's duty ratio limited

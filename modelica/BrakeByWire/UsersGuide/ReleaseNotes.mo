@@ -7,6 +7,9 @@ class ReleaseNotes "Release notes"
 <li>Vehicle corners: EHBCorner, EMBCorner, EWBCorner (each actuator with the one-wheel vehicle, coupled by bonds; the
 EWB's wedge friction follows the disc's sliding speed); QuarterCar with a hub bond; OneWheel built from it; WedgePad;
 road presets (Vehicle.Roads); Examples.EWBCornerOnWetAsphalt; UsersGuide.VehicleCorners.</li>
+<li>Closed loops: ClosedLoop.EMBClosedLoop, EWBClosedLoop, EHBClosedLoop (the paper's experiment, reference and design
+as parameters); the design records ClosedLoop.Designs; Control.Sampler; ClosedLoop.Controllers (the controller blocks
+with the designed coefficients as defaults); UsersGuide.ClosedLoops.</li>
 </ul>
 <h4>Version 0.2.0</h4>
 <ul>
