@@ -40,8 +40,9 @@ from orchestrator.physics.scenarios import SCENARIOS, Scenario
 TOLERANCE = 1e-5
 """Largest deviation of the all-FMU loop from the FMU plant with Python controllers, as a fraction of
 the reference's peak (measured at most 8.4e-7, see above)."""
-SSP_TOLERANCE = {"EHB": 1e-2, "EMB": 1e-5, "EWB": 2e-4}
-"""Largest deviation of libcosim's run from the all-FMU loop, F_cl and E_usage (measured above)."""
+SSP_TOLERANCE = ssp.JACOBI_TOLERANCE
+"""Largest deviation of libcosim's run from the all-FMU loop, F_cl and E_usage (measured above; held in
+orchestrator/fmi/ssp.py, where `make closed-loops` applies it to every archive of `make ssp`)."""
 SIGNALS = {"EMB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m", "V_in"],
            "EWB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m", "V_in"],
            "EHB": ["F_cl", "P_usage", "E_usage", "P_cyl", "u_b", "u_d"]}

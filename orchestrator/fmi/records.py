@@ -29,6 +29,7 @@ from typing import Mapping
 import numpy as np
 
 from orchestrator import ACTUATORS
+from orchestrator.fmi.commands import run_writer
 from orchestrator.fmi.controllers import (
     CONTROLLER_CLASSES, FRICTION_MODEL, ORDERS, SUFFIX, controller_values, scalar_parameters)
 from orchestrator.paths import MODELICA_DIRECTORY
@@ -336,13 +337,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--optimized", type=Path, help="make optimize's table1.csv: also write our optimized sets")
     parser.add_argument("--output", type=Path, default=CLOSED_LOOP_DIRECTORY, help="the ClosedLoop package directory")
     args = parser.parse_args(argv)
-    try:
-        paths = write_records(args.output, args.optimized)
-    except (ValueError, FileNotFoundError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    print(f"wrote {len(paths)} files under {args.output}")
-    return 0
+    return run_writer(lambda: write_records(args.output, args.optimized), args.output)
 
 
 if __name__ == "__main__":

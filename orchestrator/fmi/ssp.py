@@ -39,6 +39,7 @@ import pandas as pd
 from fmpy import read_model_description
 
 from orchestrator.control.discrete import CONTROL_RATE
+from orchestrator.fmi.commands import run_writer
 from orchestrator.fmi.controllers import CONTROLLER_FMUS, CONTROLLER_INPUTS, controller_parameters
 from orchestrator.fmi.plant import FMU_DIRECTORY, fmu_path
 from orchestrator.fmi.records import closed_loop_start_values
@@ -226,13 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--fmus", type=Path, default=FMU_DIRECTORY, help="the directory of make fmus")
     parser.add_argument("--sets", nargs="+", default=list(PARAMETER_SETS), metavar="SET")
     args = parser.parse_args(argv)
-    try:
-        paths = write_all(args.output, args.sets, fmu_directory=args.fmus)
-    except (ValueError, FileNotFoundError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    print(f"wrote {len(paths)} files to {args.output}")
-    return 0
+    return run_writer(lambda: write_all(args.output, args.sets, fmu_directory=args.fmus), args.output)
 
 
 if __name__ == "__main__":

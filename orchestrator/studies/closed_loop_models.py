@@ -10,18 +10,30 @@ the kernel. Their metrics differ by that alone (no sample instant or event order
 models' holds and controllers tick at the same instants and read the same left limits).
 
 ``TOLERANCES`` are ten times the largest differences measured over Table 1's three sets, step and
-ramp (``make closed-loops`` on 2026-12-22; results/closed_loop_models.csv), per actuator:
+ramp (``make closed-loops`` on 2026-12-22, results/closed_loop_models.csv), per actuator:
 
-- E_usage, relative: EMB 2.3e-5, EWB 1.9e-4, EHB 6.9e-5;
-- peak power, relative: EMB 2.1e-5, EWB 5.3e-3 (paper_tf step: the peak is the current spike at the
-  wedge's first contact, where the two integrators place the contact within the sample differently),
-  EHB 7.8e-7;
-- settling time [s]: at most one sample (5e-5 s) for every actuator (EMB paper_nl step, EWB paper_tf);
-- overshoot [percentage points]: EMB 3e-4, EWB 3.4e-3, EHB 0.
+- E_usage, relative: EMB 2.3e-5, EWB 1.9e-4, EHB 6.9e-5. Integration error: for the EWB's paper_tf step
+  the energy over the first 50 ms differs by 1.8e-4 with CVODE's relative tolerance 1e-6 (the FMU's
+  default), 3.6e-6 with 1e-8 and 3.6e-8 with 1e-10;
+- peak power, relative: EMB 2.1e-5, EHB 7.8e-7, EWB 5.3e-3. The EWB's is its paper_tf step, whose peak is a
+  one-sample spike at t = 0.37045 s, at the force's overshoot (10086 N), where the power swings from
+  +139 W to -44 W: at relative tolerance 1e-6 CVODE puts it one sample later (0.3705 s, 138.4 W against
+  fastloop's 139.2 W), at 1e-8 on the same sample (139.14 W, 1.7e-4). The only sampled-data difference:
+  a sharp event lands on a neighbouring sample;
+- settling time [s]: EMB 5e-5 (one sample), EWB 1e-4 (two), EHB 0 (tolerance: one sample, the metric's
+  resolution);
+- overshoot [percentage points]: EMB 2.9e-4, EWB 3.3e-3, EHB 0 (tolerance 1e-3).
 
 ``ssp_runs`` runs every archive of ``make ssp`` in libcosim and compares F_cl and E_usage with
 ``fmu_loop.run``'s (largest difference as a fraction of the peak) within ``ssp.JACOBI_TOLERANCE``, the
-tolerance tests/test_fmu_loop.py states for libcosim's one-sample Jacobi lag.
+tolerance tests/test_fmu_loop.py states for libcosim's one-sample Jacobi lag. Measured (2026-12-22,
+results/ssp_runs.csv; F_cl / E_usage as fractions of peak): EHB at most 9.6e-4 / 5.7e-4, EMB 1.1e-6 / 1.7e-6,
+EWB initial and paper_nl 2.8e-5 / 4.8e-5, all within; the EWB's paper_tf step 1.8e-3 / 4.4e-2 and ramp
+2.9e-4 / 5.2e-3 are outside. There the lag moves the sharp power spike at the force's overshoot
+(t = 0.37 s, +139 W to -44 W within a few samples) by a sample: E_usage differs by 0.069 J at t = 0.3708 s,
+by 0.003 J (0.2 %) at 2 s. The tolerance is not widened for it: the Jacobi exchange of a co-simulation
+master changes that design's result by more than the lag changes the others', and ``make closed-loops``
+says so (exit status 1, naming the archives).
 """
 
 from __future__ import annotations
@@ -48,12 +60,12 @@ SAMPLE = 5e-5
 """One control sample [s]."""
 TOLERANCES = {
     "EMB": {"E_usage_J": 2.5e-4, "max_power_W": 2.5e-4, "settling_time_s": 10 * SAMPLE, "overshoot_pct": 3e-3},
-    "EWB": {"E_usage_J": 2e-3, "max_power_W": 5e-2, "settling_time_s": 10 * SAMPLE, "overshoot_pct": 3.5e-2},
-    "EHB": {"E_usage_J": 7e-4, "max_power_W": 1e-5, "settling_time_s": 10 * SAMPLE, "overshoot_pct": 1e-3},
+    "EWB": {"E_usage_J": 2e-3, "max_power_W": 5e-2, "settling_time_s": 20 * SAMPLE, "overshoot_pct": 3.5e-2},
+    "EHB": {"E_usage_J": 7e-4, "max_power_W": 1e-5, "settling_time_s": SAMPLE, "overshoot_pct": 1e-3},
 }
 """Largest allowed difference of the Modelica closed loop from fastloop.run, per actuator and metric: E_usage
 and peak power relative, settling time in seconds, overshoot in percentage points (ten times the measured,
-see above; the overshoot's floor is 1e-3 where 0 was measured)."""
+see above; where 0 was measured, one sample and 1e-3 percentage points)."""
 RELATIVE = ("E_usage_J", "max_power_W")
 METRICS = ("E_usage_J", "max_power_W", "settling_time_s", "overshoot_pct")
 
@@ -109,6 +121,27 @@ def failures(table: pd.DataFrame) -> list[str]:
             for _, r in table.iterrows() for name in METRICS if not r[f"within_{name}"]]
 
 
+def fmpy_default_runs(actuators=ACTUATORS, fmu_directory: Path = FMU_DIRECTORY) -> pd.DataFrame:
+    """Each closed-loop FMU run as a user runs it, ``simulate_fmu(fmu)`` with FMPy's defaults (Co-Simulation,
+    the FMU's default experiment: Table 1's initial set and the 10 kN step; FMPy keeps at most 1000 outputs),
+    its energy against ``fastloop.run``'s within TOLERANCES."""
+    from fmpy import simulate_fmu
+
+    rows = []
+    for actuator in actuators:
+        result = simulate_fmu(str(fmu_directory / f"{closed_loop_fmu.CLOSED_LOOP_FMUS[actuator]}.fmu"))
+        energy = float(result["E_usage"][-1])
+        compiled = fastloop.run(actuator, parameter_set(actuator, "initial"), SCENARIOS["step"]).frame
+        expected = float(compiled["E_usage [J]"].iloc[-1])
+        gap = difference("E_usage_J", energy, expected)
+        rows.append({"actuator": actuator, "fmpy_default_E_usage_J": energy, "fastloop_E_usage_J": expected,
+                     "difference_E_usage_J": gap, "outputs": len(result),
+                     "within_E_usage_J": gap <= TOLERANCES[actuator]["E_usage_J"]})
+        print(f"{actuator} FMPy defaults ({len(result)} outputs): E_usage {energy:.6g} J vs fastloop {expected:.6g} J "
+              f"(relative {gap:.2e})", flush=True)
+    return pd.DataFrame(rows)
+
+
 def ssp_runs(directory: Path = ssp.SSP_DIRECTORY, actuators=ACTUATORS, sets=PARAMETER_SETS,
              scenarios=tuple(SCENARIOS), fmu_directory: Path = FMU_DIRECTORY) -> pd.DataFrame:
     """Each ``<actuator>_<set>_<scenario>.ssp`` under ``directory`` in libcosim against ``fmu_loop.run``."""
@@ -162,6 +195,10 @@ def main(argv: list[str] | None = None) -> int:
     table.to_csv(args.output, index=False)
     problems = failures(table)
     print(f"wrote {args.output}: {len(table)} runs")
+    defaults = fmpy_default_runs(fmu_directory=args.fmus)
+    defaults.to_csv(args.output.with_name("fmpy_defaults.csv"), index=False)
+    problems += [f"{r['actuator']} FMPy default run: E_usage {r['fmpy_default_E_usage_J']:.6g} J, fastloop "
+                 f"{r['fastloop_E_usage_J']:.6g} J" for _, r in defaults.iterrows() if not r["within_E_usage_J"]]
     if args.ssp is not None:
         runs = ssp_runs(args.ssp, fmu_directory=args.fmus)
         runs_csv = args.output.with_name("ssp_runs.csv")
