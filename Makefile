@@ -103,8 +103,10 @@ ssp: fmus
 guide: fmus
 	$(PY) -m orchestrator.fmi.guide
 
+# FMUCHECK=/path/to/fmuCheck.linux64 also checks the closed-loop and controller FMUs (0 warnings, 0 errors).
 closed-loops: ssp
-	$(PY) -m orchestrator.studies.closed_loop_models --output results/closed_loop_models.csv --ssp results/ssp
+	$(PY) -m orchestrator.studies.closed_loop_models --output results/closed_loop_models.csv --ssp results/ssp \
+		$(if $(FMUCHECK),--fmucheck $(FMUCHECK))
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

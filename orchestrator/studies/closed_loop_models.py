@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 import sys
 from dataclasses import asdict
 from pathlib import Path
@@ -50,6 +51,7 @@ from orchestrator import ACTUATORS
 import numpy as np
 
 from orchestrator.fmi import ssp
+from orchestrator.fmi.controllers import CONTROLLER_FMUS
 from orchestrator.fmi.plant import FMU_DIRECTORY
 from orchestrator.loop import closed_loop_fmu, fastloop, fmu_loop
 from orchestrator.loop.metrics import Metrics, metrics
@@ -178,6 +180,23 @@ def ssp_failures(table: pd.DataFrame) -> list[str]:
             for _, r in table.iterrows() for name in ("F_cl", "E_usage") if not r[f"within_{name}"]]
 
 
+def fmu_check(tool: Path, fmu: Path) -> tuple[int, int]:
+    """(warnings, errors) that the FMI compliance checker ``tool`` (fmuCheck) reports for ``fmu``: its XML,
+    a Model Exchange and a Co-Simulation run."""
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as directory:
+        log = Path(directory) / "fmuCheck.log"
+        subprocess.run([str(tool), "-o", str(Path(directory) / "out.csv"), "-e", str(log), str(fmu)],
+                       check=False, capture_output=True, timeout=600)
+        text = log.read_text() if log.is_file() else ""
+    counts = [re.search(rf"(\d+) {kind}\(s\)", text) for kind in ("Warning", "Error")]
+    if not all(counts):
+        raise RuntimeError(f"{tool} gave no summary for {fmu}:\n{text[-2000:]}")
+    return int(counts[0][1]), int(counts[1][1])
+
+
 def main(argv: list[str] | None = None) -> int:
     """`make closed-loops`: the table into results/closed_loop_models.csv; exit 1 when a metric is outside."""
     parser = argparse.ArgumentParser(prog="python -m orchestrator.studies.closed_loop_models",
@@ -185,7 +204,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--output", type=Path, default=Path("results") / "closed_loop_models.csv")
     parser.add_argument("--fmus", type=Path, default=FMU_DIRECTORY, help="the directory of make fmus")
     parser.add_argument("--ssp", type=Path, help="also run the archives of make ssp in this directory in libcosim")
+    parser.add_argument("--fmucheck", type=Path, help="an FMI compliance checker (fmuCheck) to run on the "
+                                                      "closed-loop and controller FMUs: 0 warnings, 0 errors")
     args = parser.parse_args(argv)
+    if args.fmucheck is not None and not args.fmucheck.is_file():
+        parser.error(f"--fmucheck {args.fmucheck}: no such program")
     if args.output.suffix != ".csv":
         parser.error(f"--output {args.output}: give a .csv file")
     if args.ssp is not None and not args.ssp.is_dir():
@@ -205,6 +228,11 @@ def main(argv: list[str] | None = None) -> int:
         runs.to_csv(runs_csv, index=False)
         problems += ssp_failures(runs)
         print(f"wrote {runs_csv}: {len(runs)} libcosim runs")
+    if args.fmucheck is not None:
+        for name in [*closed_loop_fmu.CLOSED_LOOP_FMUS.values(), *CONTROLLER_FMUS.values()]:
+            warnings, errors = fmu_check(args.fmucheck, args.fmus / f"{name}.fmu")
+            print(f"{name}.fmu: fmuCheck {warnings} warning(s), {errors} error(s)")
+            problems += [f"{name}.fmu: fmuCheck {warnings} warning(s), {errors} error(s)"] if warnings or errors else []
     for problem in problems:
         print(f"outside the tolerance: {problem}", file=sys.stderr)
     print(f"{len(problems)} result(s) outside the tolerance")
