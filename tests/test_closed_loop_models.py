@@ -196,3 +196,12 @@ def test_our_optimized_sets_become_records(tmp_path):
     assert sets["EMB"]["ours_nl"] == parameter_set("EMB", "initial") | {"K_t": 0.2, "J_m": 2e-4}
     text = records.set_record("EMB", "ours_nl", records.design_values("EMB", sets["EMB"]["ours_nl"], "ours_nl"))
     assert "record EMBOursNL " in text and "    K_t=0.2,\n" in text and "    J_m=0.0002,\n" in text
+
+
+@pytest.mark.parametrize("actuator", ["EHB", "EMB", "EWB"])
+def test_every_design_field_reaches_the_plant_or_the_controller(actuator):
+    """A field the closed loop does not pass on would leave that value at the plant's or block's default
+    whatever the set (a new parameter in parameters.py or the controller needs its binding here too)."""
+    text = (records.CLOSED_LOOP_DIRECTORY / f"{actuator}ClosedLoop.mo").read_text()
+    unbound = [f.name for f in records.record_fields(actuator) if f"{f.name}=design.{f.name}" not in text]
+    assert not unbound, f"ClosedLoop.{actuator}ClosedLoop does not pass on design.{unbound}"
