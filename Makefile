@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce records ssp closed-loops guide clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -93,6 +93,25 @@ bench: fmus
 SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
+
+# The closed loops for users (docs/using-the-fmus.md). records: BrakeByWire.ClosedLoop's design records
+# from the Python design (with our optimized sets once make optimize wrote results/table1.csv);
+# ssp: results/ssp/<actuator>_<set>_<scenario>.ssp and the sets' .ssv parameter files; guide: the
+# guide's FMU tables from the modelDescriptions; closed-loops: every closed-loop FMU against the
+# compiled loop and every SSP in libcosim against the all-FMU loop (results/closed_loop_models.csv, ssp_runs.csv).
+records: $(STAMP)
+	$(PY) -m orchestrator.fmi.records $(if $(wildcard results/table1.csv),--optimized results/table1.csv)
+
+ssp: fmus
+	$(PY) -m orchestrator.fmi.ssp --output results/ssp
+
+guide: fmus
+	$(PY) -m orchestrator.fmi.guide
+
+# FMUCHECK=/path/to/fmuCheck.linux64 also checks the closed-loop and controller FMUs (0 warnings, 0 errors).
+closed-loops: ssp
+	$(PY) -m orchestrator.studies.closed_loop_models --output results/closed_loop_models.csv --ssp results/ssp \
+		$(if $(FMUCHECK),--fmucheck $(FMUCHECK))
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
