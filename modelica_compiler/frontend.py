@@ -109,7 +109,7 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
     library_path: further directories holding packages it uses (as MODELICAPATH, Modelica 3.6 section 13.3.3).
     Raises BuildError naming the class for Modelica errors and unsupported constructs.
     """
-    root, file, library, copy = shield_library(library_root, model_file)
+    root, file, library, copy = shield_library(library_root, model_file, class_name)
     try:
         roots = library_roots(library_root, root, library_path)
         session = rumoca.Session(roots=[str(r) for r in roots])
@@ -128,8 +128,7 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
             raise BuildError(class_name, problem, remedy) from None
         sources = _source_texts(dae, roots)
     finally:
-        if copy is not None:
-            copy.cleanup()
+        copy.cleanup()
     table = FunctionTable(library, class_name) if library.shielded or library.algorithms else None
     return _build_flat_model(class_name, flat, sources, table)
 

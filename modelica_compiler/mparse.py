@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from modelica_compiler.errors import BuildError
 
 _TOKEN = re.compile(r"""
-    (?P<space>\s+|//[^\n]*|/\*.*?\*/)
+    (?P<space>\s+|\ufeff|//[^\n]*|/\*.*?\*/)
   | (?P<number>(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?))
   | (?P<string>"(?:[^"\\]|\\.)*")
   | (?P<ident>[A-Za-z_]\w*|'(?:[^'\\]|\\.)+')

@@ -8,12 +8,11 @@ arguments and flattens the equations that call it) but its body becomes
 ``external "C" bbw_shielded_<k>()``; every algorithm section of a model becomes a local external
 function ``bbw_algorithm_<k>`` with the section's assigned variables as outputs and the equation
 ``(v1, v2, ...) = bbw_algorithm_<k>()``. Line numbers are kept, so rumoca's positions stay right.
-A library without functions and algorithms is loaded as it is (BrakeByWire's own models).
+Only the files of the classes the build uses are copied (closure.py).
 """
 from __future__ import annotations
 
 import re
-import shutil
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +20,6 @@ from pathlib import Path
 from modelica_compiler import mparse
 from modelica_compiler.errors import BuildError
 
-_MAY_NEED = re.compile(r"\b(function|algorithm)\b")
 _CLASS_KINDS = {"package", "model", "block", "class", "connector", "record", "type", "function", "operator"}
 _PREFIXES = {"encapsulated", "partial", "pure", "impure", "final", "replaceable", "redeclare", "expandable",
              "operator", "inner", "outer"}
@@ -61,18 +59,50 @@ class Library:
     classes: dict[str, ClassText] = field(default_factory=dict)
     shielded: dict[str, str] = field(default_factory=dict)           # bbw_shielded_<k> -> function name
     algorithms: dict[str, AlgorithmText] = field(default_factory=dict)  # bbw_algorithm_<k> -> section
+    scanned: set[Path] = field(default_factory=set)                   # files read so far
+    files: dict[str, Path | None] = field(default_factory=dict)       # qualified name -> its file
+
+    def load(self, qualified: str) -> ClassText | None:
+        """The class of that qualified name, reading the file that stores it if not read yet."""
+        if qualified not in self.classes and self.root is not None:
+            if qualified not in self.files:
+                self.files[qualified] = stored_in(self.root, qualified)
+            path = self.files[qualified]
+            if path is not None and path not in self.scanned:
+                self.scanned.add(path)
+                scan_classes(path.read_text(), str(path.relative_to(self.root.parent)), self)
+        return self.classes.get(qualified)
+
+    def classes_in(self, path: str) -> list[ClassText]:
+        """The classes read from one file (as shown in messages)."""
+        return [c for c in self.classes.values() if c.path == path]
 
     def lookup(self, name: str, scope: str) -> ClassText | None:
         """Modelica's lookup of ``name`` from inside class ``scope``: the innermost enclosing class first."""
         parts = scope.split(".") if scope else []
         for k in range(len(parts), -1, -1):
-            candidate = ".".join(parts[:k] + [name])
-            if candidate in self.classes:
-                return self.classes[candidate]
+            found = self.load(".".join(parts[:k] + [name]))
+            if found is not None:
+                return found
         return None
 
 
-def _scan(text: str, path: str, library: Library) -> None:
+def stored_in(root: Path, qualified: str) -> Path | None:
+    """The file that stores class ``qualified`` under ``root`` (MLS 13.4: a package is a directory
+    with package.mo or a file Name.mo; a nested class is in its parent's file), or None."""
+    directory, current = root, None
+    for part in qualified.split("."):
+        if (directory / part / "package.mo").is_file():
+            directory = directory / part
+            current = directory / "package.mo"
+        elif (directory / f"{part}.mo").is_file():
+            return directory / f"{part}.mo"
+        else:
+            return current
+    return current
+
+
+def scan_classes(text: str, path: str, library: Library) -> None:
     """Record the classes of one file (nested ones included) in library.classes."""
     try:
         tokens = mparse.tokenize(text)
@@ -217,23 +247,22 @@ def _apply(text: str, replacements: list[tuple[int, int, str]]) -> str:
     return "".join(out)
 
 
-def shield_library(library_root: Path,
-                   model_file: Path) -> tuple[Path, Path, Library, tempfile.TemporaryDirectory | None]:
-    """(root, model file, library, temporary directory) to hand rumoca.
-
-    Without functions or algorithm sections in the library: the original root and file, and no copy.
+def shield_library(library_root: Path, model_file: Path,
+                   class_name: str) -> tuple[Path, Path, Library, tempfile.TemporaryDirectory]:
+    """(root, model file, library, temporary directory) to hand rumoca: a copy of the files that
+    ``class_name`` uses (closure.py), with the function bodies and algorithm sections of the classes
+    it uses shielded. Nothing else of the library is read, so nothing else can stop the build.
     """
+    from modelica_compiler.closure import used_classes
+
     root = library_root.resolve()
-    base = root.parent
-    files = sorted(root.rglob("*.mo"))
-    texts = {path: path.read_text() for path in files}
     library = Library(root=root)
-    if not any(_MAY_NEED.search(t) for t in texts.values()):
-        return library_root, model_file, library, None
-    for path, text in texts.items():
-        _scan(text, str(path.relative_to(base)), library)
+    used = used_classes(library, class_name)
+    if not used or used[0].name != class_name:
+        raise BuildError(class_name, f"no such class in the library {root}",
+                         "check the class name (qualified, e.g. Library.Examples.Model) and the library directory")
     replacements: dict[str, list[tuple[int, int, str]]] = {}
-    functions = sorted((c for c in library.classes.values() if c.kind == "function" and c.short_base is None),
+    functions = sorted((c for c in used if c.kind == "function" and c.short_base is None),
                        key=lambda c: (c.path, c.start))
     for k, cls in enumerate(functions, start=1):
         try:
@@ -246,20 +275,15 @@ def shield_library(library_root: Path,
         if needs_pure:
             keyword = cls.text.index("function", cls.start)
             edits.append((keyword, keyword + len("function"), "pure function"))
-    for cls in sorted(library.classes.values(), key=lambda c: (c.path, c.start)):
+    for cls in sorted(used, key=lambda c: (c.path, c.start)):
         if cls.kind in ("model", "block", "class") and cls.short_base is None and \
                 re.search(r"\balgorithm\b", cls.text[cls.start:cls.end]):
-            inner = [c for c in library.classes.values() if c.path == cls.path and cls.start < c.start < cls.end]
-            if any("algorithm" in c.text[c.start:c.end] for c in inner if c.kind in ("model", "block", "class")):
-                continue   # the inner class's own sections are handled with it
             replacements.setdefault(cls.path, []).extend(_algorithm_sections(cls, library))
-    if not replacements:
-        return library_root, model_file, library, None
     directory = tempfile.TemporaryDirectory(prefix="bbw-shield-")
     copy = Path(directory.name) / root.name
-    shutil.copytree(root, copy)
-    for path, text in texts.items():
-        shown = str(path.relative_to(base))
-        if shown in replacements:
-            (copy / path.relative_to(root)).write_text(_apply(text, replacements[shown]))
+    for shown in sorted({cls.path for cls in used}):
+        target = Path(directory.name) / shown
+        target.parent.mkdir(parents=True, exist_ok=True)
+        text = next(cls.text for cls in used if cls.path == shown)
+        target.write_text(_apply(text, replacements[shown]) if shown in replacements else text)
     return copy, copy / model_file.resolve().relative_to(root), library, directory
