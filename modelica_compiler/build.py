@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from modelica_compiler.embedded import compile_and_pack, generate_sources
-from modelica_compiler.errors import BuildError
+from modelica_compiler.errors import BuildError, own_fault
 from modelica_compiler.frontend import load_flat_model
 from modelica_compiler.omc import build_with_omc, find_omc
 from modelica_compiler.platforms import DEFAULT_PLATFORMS, Platform, check_toolchains
@@ -118,8 +118,9 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
         build_with_omc(find_omc(), package_file, target.class_name, destination)
         _write_stamp(stamp_path, {"inputs": inputs, "compiler": compiler, "guid": _guid(destination)})
         return Outcome(target, "built", time.monotonic() - started, _rebuilt("OpenModelica", damage))
-    flat = load_flat_model(package_file, target.class_name, library.parent, library_path)
-    model_c, description, n_loops = generate_sources(flat, target.name, producer)
+    with own_fault(library.parent, target.class_name):
+        flat = load_flat_model(package_file, target.class_name, library.parent, library_path)
+        model_c, description, n_loops = generate_sources(flat, target.name, producer)
     generated = _digest(_binary_inputs(producer), model_c + description.decode() + platform_names)
     detail = (f"states {len(flat.states)}, event indicators {len(flat.relations.relations)}, "
               f"algebraic loops {n_loops}")
@@ -128,8 +129,9 @@ def build_target(target: Target, library: Path, output_dir: Path, compiler: str,
     if damage is None and stamp.get("generated") == generated:
         _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
         return Outcome(target, "unchanged", time.monotonic() - started, detail)
-    compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
-                     destination, platforms, producer)
+    with own_fault(library.parent, target.class_name):
+        compile_and_pack(model_c, description, target.name, target.class_name, output_dir / ".build" / target.name,
+                         destination, platforms, producer)
     _write_stamp(stamp_path, {"inputs": inputs, "generated": generated, "compiler": compiler, "guid": guid})
     # Damaged only if the sources did not change (else the old file is simply of the old model).
     return Outcome(target, "built", time.monotonic() - started,

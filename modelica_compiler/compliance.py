@@ -135,7 +135,7 @@ def _case_key(case: Case, package: Path, digest: str) -> str:
 def run_case(package: Path, case_name: str, should_pass: bool, work_dir: Path) -> Verdict:
     """Build ``case_name`` from the suite ``package`` and run it; never raises."""
     from modelica_compiler.build import build_target, Target
-    from modelica_compiler.errors import BuildError
+    from modelica_compiler.errors import OWN_FAULT, BuildError
     from modelica_compiler.platforms import LINUX64
 
     parts = case_name.split(".")
@@ -149,7 +149,7 @@ def run_case(package: Path, case_name: str, should_pass: bool, work_dir: Path) -
     except BuildError as error:
         verdict.refused = True
         verdict.why = _first_lines(str(error))
-        verdict.crash = "the C compiler failed" in str(error)
+        verdict.crash = OWN_FAULT in str(error)
     except Exception as error:  # noqa: BLE001 (the point: every other exception is a crash to count)
         verdict.crash = True
         verdict.why = f"crash: {type(error).__name__}: {error} at {_innermost(error)}"

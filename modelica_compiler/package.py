@@ -20,10 +20,11 @@ import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from modelica_compiler.errors import BuildError
+from modelica_compiler.errors import OWN_FAULT, REPORT, BuildError
 from modelica_compiler.platforms import GLIBC_SYMBOLS_HEADER, Platform
 from modelica_compiler.sources import (
-    LIBM_DIR, RUNTIME_SOURCES, SUNDIALS_DIR, SUNDIALS_NOTICES, THIRD_PARTY_SOURCES, model_source_name)
+    LIBM_DIR, RUNTIME_SOURCES, SUNDIALS_DIR, SUNDIALS_NOTICES, THIRD_PARTY_SOURCES, model_source_name,
+    shared_files)
 
 OPTIMIZATION = ("-O2", "-std=c99")
 WARNING_FLAGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror")
@@ -36,8 +37,9 @@ ZIP_DATE = (2020, 1, 1, 0, 0, 0)
 def _run(command: list[str], where: str, cwd: Path) -> None:
     result = subprocess.run(command, capture_output=True, text=True, cwd=cwd)
     if result.returncode != 0:
-        raise BuildError(where, f"the C compiler failed:\n{' '.join(command)}\n{result.stderr.strip()}",
-                         "this is a back-end bug unless the model uses an unsupported construct; report it")
+        errors = [line for line in result.stderr.splitlines() if "error" in line][:5] or result.stderr.splitlines()[:5]
+        raise BuildError(where, f"{OWN_FAULT}: the C compiler refused the generated code:\n  " + "\n  ".join(errors),
+                         REPORT)
 
 
 @functools.cache
@@ -75,11 +77,42 @@ def _third_party_archive(platform: Platform, sources_dir: Path, cache_dir: Path)
     return archive
 
 
+def _runtime_objects(platform: Platform, sources_dir: Path, cache_dir: Path) -> list[Path]:
+    """The runtime's objects for ``platform``, compiled once per digest (of the compiler, its flags and
+    every shared file of sources/: the runtime includes only those, never the model's C)."""
+    hasher = hashlib.sha256(" ".join((_compiler_version(platform.compiler), *platform.compile_flags,
+                                      *OPTIMIZATION, *WARNING_FLAGS)).encode())
+    for name, path in sorted(shared_files().items()):
+        hasher.update(name.encode() + path.read_bytes())
+    hasher.update(GLIBC_SYMBOLS_HEADER.read_bytes())
+    directory = cache_dir / f"runtime-{platform.name}-{hasher.hexdigest()[:16]}"
+    objects = [directory / name.replace(".c", ".o") for name in RUNTIME_SOURCES]
+    if all(o.is_file() for o in objects):
+        return objects
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    partial = Path(tempfile.mkdtemp(prefix=f".runtime-{platform.name}-", dir=cache_dir))
+    try:
+        for name in RUNTIME_SOURCES:
+            # compiled in sources/ under the name it has there, exactly as a one-step build compiles it
+            _run([platform.compiler, "-c", *OPTIMIZATION, *platform.compile_flags, *WARNING_FLAGS, "-I.",
+                  "-o", str(partial / name.replace(".c", ".o")), name], f"the FMU runtime for {platform.name}",
+                 sources_dir)
+        try:
+            os.replace(partial, directory)
+        except OSError:
+            pass          # another build cached the same objects meanwhile: theirs are equal
+    finally:
+        shutil.rmtree(partial, ignore_errors=True)
+    return objects
+
+
 def compile_binary(platform: Platform, sources_dir: Path, model_identifier: str, output: Path, where: str) -> None:
-    """Compile the model and the runtime of ``sources_dir`` for ``platform`` and link them into ``output``."""
+    """Compile the model of ``sources_dir`` for ``platform`` and link it with the runtime's objects (cached)
+    into ``output``."""
     archive = _third_party_archive(platform, sources_dir, LIBRARY_CACHE)
+    runtime = _runtime_objects(platform, sources_dir, LIBRARY_CACHE)
     _run([platform.compiler, "-shared", *OPTIMIZATION, *platform.compile_flags, *WARNING_FLAGS, "-I.",
-          "-o", str(output), model_source_name(model_identifier), *RUNTIME_SOURCES, str(archive),
+          "-o", str(output), model_source_name(model_identifier), *map(str, runtime), str(archive),
           *platform.link_flags], where, sources_dir)
 
 

@@ -195,7 +195,12 @@ def _algorithm_sections(cls: ClassText, library: Library) -> list[tuple[int, int
             except mparse.SyntaxError as error:
                 raise mparse.syntax_error(cls.name, cls.path, cls.text, error) from None
             end = parser.tok.pos
-            targets = list(dict.fromkeys(_assigned(statements)))
+            try:
+                targets = list(dict.fromkeys(_assigned(statements)))
+            except mparse.SyntaxError as error:
+                raise BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, error.pos)}", error.message,
+                                 "assign the whole array (x := {...}), compute the elements in a function, "
+                                 "or build with COMPILER=omc") from None
             if not targets:
                 raise BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, start)}",
                                  "an algorithm section that assigns no variable", "remove it")
