@@ -39,11 +39,6 @@ def used_classes(library: Library, class_name: str) -> list[ClassText]:
     return list(used.values())
 
 
-def used_files(classes: list[ClassText], root: Path) -> set[Path]:
-    """The files (absolute) holding ``classes`` under the library root ``root``."""
-    return {root.parent / cls.path for cls in classes}
-
-
 def _names_used(library: Library, cls: ClassText) -> list[str]:
     """The classes the text of ``cls`` names, outside its nested classes, resolved from their scope."""
     nested = sorted((c for c in library.classes_in(cls.path) if cls.start < c.start and c.end <= cls.end),

@@ -73,7 +73,7 @@ def generate_model_c(model: FlatModel, layout: Layout, blocks: list[SolvedBlock]
         _array("size_t", "model_integer_index", [str(s.index) for s in integers]),
         _array("size_t", "model_boolean_index", [str(s.index) for s in booleans]),
         _array("unsigned char", "model_variable_kind", [str(s.access) for s in slots]),
-        "const char *const model_variable_name[] = {" + ", ".join(_c_string(s.name) for s in slots) + "};",
+        _array("char *const", "model_variable_name", [_c_string(s.name) for s in slots]),
         "",
         "void model_set_start_values(ModelData *m)",
         "{",

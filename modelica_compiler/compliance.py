@@ -90,29 +90,18 @@ def suite_package(path: Path) -> Path:
 
 
 def discover(package: Path) -> list[Case]:
-    """The test cases of the suite, in file order: the class of each file that carries the annotation."""
-    from modelica_compiler.shield import Library, scan_classes
-
+    """The test cases of the suite, in file order: each file that carries the annotation holds one,
+    named after the file (one class per file, MLS 13.4)."""
     cases = []
-    library = Library(root=package.parent.resolve())
-    for path in sorted(package.resolve().rglob("*.mo")):
+    package = package.resolve()
+    for path in sorted(package.rglob("*.mo")):
         text = path.read_text()
         match = _TEST_CASE.search(text)
         if match is None:
             continue
-        shown = str(path.relative_to(library.root.parent))
         within = re.search(r"^\s*\ufeff?\s*within\s+([\w.]*)\s*;", text, re.M)
-        owner = None
-        try:
-            scan_classes(text, shown, library)
-            owner = min((c for c in library.classes.values()
-                         if c.path == shown and c.start <= match.start() < c.end), key=lambda c: c.end - c.start,
-                        default=None)
-        except Exception:  # noqa: BLE001 (a file the scanner cannot read: named by its file, the build says why)
-            owner = None
-        name = owner.name if owner is not None else ".".join(
-            ([within.group(1)] if within and within.group(1) else []) + [path.stem])
-        cases.append(Case(name, shown, match.group(1) == "true"))
+        name = ".".join(([within.group(1)] if within and within.group(1) else []) + [path.stem])
+        cases.append(Case(name, str(path.relative_to(package.parent.parent)), match.group(1) == "true"))
     return cases
 
 

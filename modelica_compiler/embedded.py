@@ -9,7 +9,7 @@ from pathlib import Path
 from modelica_compiler.codegen import generate_model_c
 from modelica_compiler.documentation import index_html
 from modelica_compiler.frontend import FlatModel
-from modelica_compiler.initialization import initialization
+from modelica_compiler.initialization import discrete_unknowns, initialization
 from modelica_compiler.layout import make_layout
 from modelica_compiler.metadata import generation_time, stamp_generation_time
 from modelica_compiler.model_description import model_description_xml
@@ -29,7 +29,7 @@ def generate_sources(flat: FlatModel, model_identifier: str,
     the FMU's interface or equations do.
     """
     sorted_model = sort_equations(flat)
-    blocks = solve_blocks(flat.class_name, flat.equations, sorted_model.blocks)
+    blocks = solve_blocks(flat.class_name, flat.equations, sorted_model.blocks, discrete_unknowns(flat))
     init = initialization(flat)
     layout = make_layout(flat, init)
     placeholder = "{00000000-0000-0000-0000-000000000000}"

@@ -118,10 +118,10 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
             flat = model.to_dict("flat")
             dae = model.to_dict("dae")
         except rumoca.RumocaError as error:
-            problem = _describe_rumoca_error(error, model_file)
+            problem = _describe_rumoca_error(error, library.used_files)
             remedy = ("give every unknown exactly one equation (count the equations of the class and its components)"
                       if "unbalanced" in problem else "fix the Modelica source at the position given")
-            refusal = arrays.rumoca_refusal(problem, _model_files(model_file), class_name)
+            refusal = arrays.rumoca_refusal(problem, library.used_files, class_name)
             if refusal is not None:
                 places, remedy = refusal
                 problem = "\n  ".join([problem.splitlines()[0], *places])
@@ -133,10 +133,10 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
     return _build_flat_model(class_name, flat, sources, table)
 
 
-def _describe_rumoca_error(error: Exception, model_file: Path) -> str:
-    """rumoca's message, plus file:line:column of syntax errors (its CompileError has none)."""
+def _describe_rumoca_error(error: Exception, files: list[Path]) -> str:
+    """rumoca's message, plus file:line:column of syntax errors in ``files`` (the files the build
+    read; rumoca's CompileError has no position)."""
     lines = [str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__]
-    files = _model_files(model_file)
     for path in files:
         for diagnostic in rumoca.validate_source(path.read_text(), filename=str(path)):
             if diagnostic.level == "error":
@@ -151,11 +151,6 @@ def _describe_rumoca_error(error: Exception, model_file: Path) -> str:
     if len(lines) == 1:
         lines += _places_of_quoted_names(lines[0], files)
     return "\n  ".join(lines)
-
-
-def _model_files(model_file: Path) -> list[Path]:
-    """The .mo files of the package that model_file (a package.mo or a single file) opens."""
-    return sorted(model_file.parent.rglob("*.mo")) if model_file.name == "package.mo" else [model_file]
 
 
 def _places_of_quoted_names(message: str, files: list[Path], most: int = 3) -> list[str]:
@@ -456,8 +451,18 @@ def _equations(class_name: str, raw_equations: list[tuple[dict[str, Any], dict[s
         origin = _origin(raw_variables[name].get("source_span"), sources, f"declaration of {name}")
         translator.where = f"{class_name}, {origin}"
         value = translator.expression(raw_variables[name]["binding"])
-        residual = translator.symbols[name] - (value.applyfunc(as_number) if isinstance(value, Matrix)
-                                               else as_number(value))
+        variable = translator.symbols[name]
+        if isinstance(variable, Matrix) != isinstance(value, Matrix) or \
+                (isinstance(value, Matrix) and len(value) != len(variable)):
+            shape = lambda v: f"an array of size {v.shape}" if isinstance(v, Matrix) else "a scalar"  # noqa: E731
+            raise BuildError(translator.where, f"'{name}' is {shape(variable)}, its binding {shape(value)} "
+                             "(MLS 10.1: a binding has the size of its variable)", "give them the same size")
+        if isinstance(value, Matrix) and value.shape != variable.shape:
+            if min(value.shape) != 1 or min(variable.shape) != 1:
+                raise BuildError(translator.where, f"'{name}' has the size {variable.shape}, its binding "
+                                 f"{value.shape} (MLS 10.1)", "give them the same size")
+            value = Matrix(*variable.shape, list(value))      # a vector bound to an n x 1 or 1 x n matrix
+        residual = variable - value.applyfunc(as_number) if isinstance(value, Matrix) else variable - as_number(value)
         equations += [Equation(residual=r, origin=o) for r, o in _element_equations(residual, origin)]
     return equations
 

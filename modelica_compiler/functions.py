@@ -592,9 +592,18 @@ class BodyTranslator:
                          "use the function's inputs, outputs and protected variables (or literal constants)")
 
     def condition(self, node: tuple) -> sympy.Basic:
+        """A Boolean scalar condition (MLS 11.2.6, 11.2.5); anything else is refused at its file:line."""
         value = self.expression(node)
         if isinstance(value, sympy.Symbol):
+            local = next((x for x in self.names.values() if getattr(x, "symbol", None) == value), None)
+            if local is not None and local.value_type not in ("Boolean", None):
+                raise BuildError(self.at(node[-1]), f"the condition '{local.name}' is {local.value_type}, not "
+                                 "Boolean (MLS 11.2.6: conditions of if and while are Boolean scalars)",
+                                 "compare it (x > 0) or use a Boolean variable")
             return sympy.Ne(value, 0, evaluate=False)
+        if isinstance(value, sympy.MatrixBase) or (value.is_number and not isinstance(value, sympy.logic.boolalg.Boolean)):
+            raise BuildError(self.at(node[-1]), "the condition is not a Boolean scalar (MLS 11.2.6: conditions of "
+                             "if and while are Boolean scalars)", "write a scalar Boolean expression")
         return value
 
     def call_arguments(self, node: tuple) -> tuple[FunctionDef, list[sympy.Expr]]:

@@ -89,7 +89,8 @@ def initialization(model: FlatModel) -> Initialization | None:
     for symbol in kept:
         del solved_by[symbol]
     computed_states = {v.name for v in free_states if v.symbol not in kept}
-    blocks = solve_blocks(model.class_name, equations, sorted_blocks([eq.residual for eq in equations], solved_by))
+    blocks = solve_blocks(model.class_name, equations, sorted_blocks([eq.residual for eq in equations], solved_by),
+                          discrete_unknowns(model))
     guess_of = {v.symbol: _start(model, v) for v in variables.values() if v.start is not None}
     guesses = [(u, as_number(guess_of[u])) for u in unknowns if u in solved_by and u in guess_of]
     return Initialization(blocks=blocks, guesses=guesses, computed_states=computed_states,
@@ -126,3 +127,9 @@ def _check_free_parameters(model: FlatModel, free_parameters: list) -> None:
                              f"parameter '{v.name}' is bound to {names}, which initialization computes "
                              "(fixed=false); the embedded back end computes bindings before initialization",
                              f"declare '{v.name}' with fixed=false too and write its binding as an initial equation")
+
+
+def discrete_unknowns(model: FlatModel) -> frozenset[sympy.Symbol]:
+    """The Integer and Boolean variables the equations compute (not parameters, not when-assigned)."""
+    return frozenset(v.symbol for v in model.variables.values()
+                     if v.value_type != "Real" and v.kind in ("local", "output") and v.name not in model.discrete)

@@ -14,7 +14,7 @@ combinations chosen here are ones the FMI 2.0 standard allows (section 2.2.7, ta
   state, start from parameters       output or local / continuous / calculated
   state derivative, other unknowns   output or local / continuous / calculated
   discrete state (when-equations)    output or local / discrete / exact
-  Boolean unknown                    output or local / discrete / calculated
+  Integer or Boolean unknown         output or local / discrete / calculated
 
   state, parameter fixed=false, when   output or local / continuous / calculated, and
   the initialization system computes it  calculatedParameter / fixed / calculated (initialization.py)
@@ -93,13 +93,11 @@ def make_layout(model: FlatModel, init: Initialization | None = None) -> Layout:
     discrete = [variables[n] for n in model.discrete]
     others = [v for v in variables.values() if v.kind in ("local", "output") and v.name not in model.states
               and v.name not in model.discrete]
-    for v in inputs + states + discrete + others:
-        if v.value_type == "Integer" and v in discrete:
-            continue
-        if v.value_type != "Real" and (v.value_type != "Boolean" or v.kind == "input" or v.name in model.states):
+    for v in inputs + states:
+        if v.value_type != "Real":
             raise BuildError(where, f"{v.value_type} {v.kind} '{v.name}' is not supported by the embedded back end",
-                             "declare it as Real (Boolean is supported for discrete and algebraic variables, "
-                             "Integer for variables assigned in when-equations)")
+                             "declare it as Real (Integer and Boolean are supported for discrete and algebraic "
+                             "variables)")
     slots: list[Slot] = []
     counters = {"Real": 0, "Integer": 0, "Boolean": 0}
 

@@ -61,6 +61,7 @@ class Library:
     algorithms: dict[str, AlgorithmText] = field(default_factory=dict)  # bbw_algorithm_<k> -> section
     scanned: set[Path] = field(default_factory=set)                   # files read so far
     files: dict[str, Path | None] = field(default_factory=dict)       # qualified name -> its file
+    used_files: list[Path] = field(default_factory=list)              # the files the build reads
 
     def load(self, qualified: str) -> ClassText | None:
         """The class of that qualified name, reading the file that stores it if not read yet."""
@@ -133,16 +134,24 @@ def scan_classes(text: str, path: str, library: Library) -> None:
             while start_index > 0 and tokens[start_index - 1].text in _PREFIXES:
                 start_index -= 1
             kind, name = token.text, tokens[i + 1].text
+            if name == "extends" and tokens[i + 2].kind == "ident":   # model extends A ... end A; (MLS 7.3.1)
+                i += 1
+                name = tokens[i + 1].text
             if tokens[i + 2].text == "=":      # short class definition: type X = Real(...);
                 j = i + 3
                 depth = 0
-                while not (tokens[j].text == ";" and depth == 0) and tokens[j].kind != "eof":
-                    depth += tokens[j].text in "([{"
-                    depth -= tokens[j].text in ")]}"
+                # ends at its ';', or, as a redeclaration in a modifier (A a(redeclare type E = F, ...)),
+                # at the ',' or ')' that ends the modifier's argument: that one is not a class of the file
+                while tokens[j].kind != "eof" and not (depth == 0 and tokens[j].text in (";", ",", ")")):
+                    depth += tokens[j].kind == "op" and tokens[j].text in ("(", "[", "{")
+                    depth -= tokens[j].kind == "op" and tokens[j].text in (")", "]", "}")
                     j += 1
-                qualified = ".".join(([within] if within else []) + [s[0] for s in stack] + [name])
-                library.classes[qualified] = ClassText(qualified, kind, path, text, tokens[start_index].pos,
-                                                       tokens[j].pos + 1, short_base=tokens[i + 3].text)
+                if tokens[j].text == ";":
+                    qualified = ".".join(([within] if within else []) + [s[0] for s in stack] + [name])
+                    library.classes[qualified] = ClassText(qualified, kind, path, text, tokens[start_index].pos,
+                                                           tokens[j].pos + 1, short_base=tokens[i + 3].text)
+                else:
+                    j -= 1
                 i = j
             else:
                 stack.append((name, kind, tokens[start_index].pos))
@@ -266,6 +275,7 @@ def shield_library(library_root: Path, model_file: Path,
     if not used or used[0].name != class_name:
         raise BuildError(class_name, f"no such class in the library {root}",
                          "check the class name (qualified, e.g. Library.Examples.Model) and the library directory")
+    library.used_files = sorted({root.parent / cls.path for cls in used})
     replacements: dict[str, list[tuple[int, int, str]]] = {}
     functions = sorted((c for c in used if c.kind == "function" and c.short_base is None),
                        key=lambda c: (c.path, c.start))

@@ -45,8 +45,12 @@ class Loop:
 SolvedBlock = Assignment | Loop
 
 
-def solve_blocks(class_name: str, equations: list[Equation], blocks: list[Block]) -> list[SolvedBlock]:
-    """One Assignment or Loop per block (indices into ``equations``), in evaluation order."""
+def solve_blocks(class_name: str, equations: list[Equation], blocks: list[Block],
+                 discrete: frozenset[sympy.Symbol] = frozenset()) -> list[SolvedBlock]:
+    """One Assignment or Loop per block (indices into ``equations``), in evaluation order.
+
+    discrete: the Integer and Boolean unknowns, which only an explicit assignment may compute (Newton
+    on them would give non-integral values)."""
     solved: list[SolvedBlock] = []
     for block in blocks:
         residuals = [equations[i].residual for i in block.equations]
@@ -56,6 +60,13 @@ def solve_blocks(class_name: str, equations: list[Equation], blocks: list[Block]
             if explicit is not None:
                 solved.append(Assignment(block.unknowns[0], explicit, origins[0]))
                 continue
+        among = [u for u in block.unknowns if u in discrete]
+        if among:
+            listed = "\n    ".join(origins)
+            raise BuildError(class_name, f"the Integer or Boolean variable{'s' * (len(among) > 1)} "
+                             f"{', '.join(map(str, among))} must be solved from an equation system (a loop or an "
+                             f"implicit equation), which the embedded back end does not do:\n    {listed}",
+                             "write the equation as 'variable = expression', or build with COMPILER=omc")
         solved.append(_loop(class_name, block.unknowns, residuals, origins))
     return solved
 

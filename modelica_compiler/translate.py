@@ -65,9 +65,48 @@ _ARITHMETIC = {
     "Add": lambda a, b: a + b, "Sub": lambda a, b: a - b,
     "Mul": _multiply, "Div": lambda a, b: a / b, "Exp": lambda a, b: a ** b,
     "AddElem": lambda a, b: a + b, "SubElem": lambda a, b: a - b,
-    "MulElem": lambda a, b: a.multiply_elementwise(b) if isinstance(a, Matrix) and isinstance(b, Matrix) else a * b,
-    "DivElem": lambda a, b: a / b, "ExpElem": lambda a, b: a ** b,
+    "MulElem": lambda a, b: a * b, "DivElem": lambda a, b: a / b, "ExpElem": lambda a, b: a ** b,
 }
+_SYMBOLS = {"Add": "+", "Sub": "-", "Mul": "*", "Div": "/", "Exp": "^", "AddElem": ".+", "SubElem": ".-",
+            "MulElem": ".*", "DivElem": "./", "ExpElem": ".^"}
+
+
+def arithmetic(op: str, a: sympy.Basic, b: sympy.Basic) -> sympy.Basic:
+    """Modelica's arithmetic operators on scalars and arrays (MLS 10.6).
+
+    Elementwise operators (.+ .- .* ./ .^) apply element by element, a scalar operand to every
+    element; + and - need operands of one shape; * is also the scalar, matrix-vector and matrix
+    product; / divides an array by a scalar; ^ raises a scalar, or a square matrix to an Integer
+    power. Raises ValueError naming what does not fit.
+    """
+    a_array, b_array = isinstance(a, Matrix), isinstance(b, Matrix)
+    if op.endswith("Elem") and (a_array or b_array):
+        if a_array and b_array and a.shape != b.shape:
+            raise ValueError(f"the operands of {_SYMBOLS[op]} have sizes {a.shape} and {b.shape}")
+        shape = a.shape if a_array else b.shape
+        scalar = _ARITHMETIC[op]
+        return Matrix(*shape, lambda i, j: scalar(a[i, j] if a_array else a, b[i, j] if b_array else b))
+    if op in ("Add", "Sub") and a_array != b_array:
+        raise ValueError(f"{_SYMBOLS[op]} of an array and a scalar (MLS 10.6.2: use .{_SYMBOLS[op]})")
+    if op in ("Add", "Sub") and a_array and a.shape != b.shape:
+        raise ValueError(f"the operands of {_SYMBOLS[op]} have sizes {a.shape} and {b.shape}")
+    if op == "Div" and b_array:
+        raise ValueError("division by an array (MLS 10.6.5: only an array divided by a scalar; use ./)")
+    if op == "Exp" and b_array:
+        raise ValueError("an array as exponent (MLS 10.6.6: use .^)")
+    if op == "Exp" and a_array:
+        if a.shape[0] != a.shape[1] or not (b.is_Integer and b >= 0):
+            raise ValueError("^ of an array other than a square matrix to a literal non-negative Integer power "
+                             "(MLS 10.6.6: use .^ for elementwise powers)")
+        return Matrix(a ** int(b))
+    if op == "Mul" and a_array and b_array:
+        inner_a = a.shape[0] if a.shape[1] == 1 else a.shape[1]
+        if (a.shape[1] == 1 and b.shape[1] == 1 and a.shape != b.shape) or \
+                (a.shape[1] == 1 and b.shape[1] != 1 and a.shape[0] != b.shape[0]) or \
+                (a.shape[1] != 1 and inner_a != b.shape[0]):
+            raise ValueError(f"the operands of * have sizes {a.shape} and {b.shape}, which do not multiply")
+    result = _ARITHMETIC[op](a, b)
+    return Matrix(result) if isinstance(result, sympy.MatrixBase) else result
 
 
 def derivative_symbol(name: str) -> sympy.Symbol:
@@ -186,6 +225,8 @@ class Translator:
         if op in ("Plus", "PlusElem"):
             return operand
         if op == "Not":
+            if isinstance(operand, Matrix):     # elementwise on Boolean arrays (MLS 10.6.9)
+                return Matrix(*operand.shape, lambda i, j: sympy.Not(operand[i, j]))
             return sympy.Not(operand)
         raise BuildError(self.where, f"unsupported unary operator {op}", "use -, + or not")
 
@@ -194,18 +235,20 @@ class Translator:
         lhs = self.expression(body["lhs"], events)
         rhs = self.expression(body["rhs"], events)
         if op in _ARITHMETIC:
-            if isinstance(lhs, Matrix) != isinstance(rhs, Matrix) and op in ("Add", "Sub", "AddElem", "SubElem"):
-                raise BuildError(self.where, f"{op} of an array and a scalar", "use arrays of the same size")
             try:
-                return _ARITHMETIC[op](as_number(lhs), as_number(rhs))
-            except sympy.ShapeError as error:
-                raise BuildError(self.where, f"array sizes do not match: {error}", "check the array sizes") from None
+                return arithmetic(op, as_number(lhs), as_number(rhs))
+            except (ValueError, sympy.ShapeError) as error:
+                raise BuildError(self.where, str(error), "check the operands' sizes (MLS 10.6)") from None
         if op in RELATION_OPERATORS:
             return self.relation(RELATION_OPERATORS[op], lhs, rhs, events)
-        if op == "And":
-            return sympy.And(lhs, rhs)
-        if op == "Or":
-            return sympy.Or(lhs, rhs)
+        if op in ("And", "Or"):
+            logical = sympy.And if op == "And" else sympy.Or
+            if isinstance(lhs, Matrix) or isinstance(rhs, Matrix):    # elementwise (MLS 10.6.9)
+                if not (isinstance(lhs, Matrix) and isinstance(rhs, Matrix) and lhs.shape == rhs.shape):
+                    raise BuildError(self.where, f"'{op.lower()}' of operands of different sizes",
+                                     "give both operands the same size (MLS 10.6.9)")
+                return Matrix(*lhs.shape, lambda i, j: logical(lhs[i, j], rhs[i, j]))
+            return logical(lhs, rhs)
         if op == "Eq":
             return sympy.Eq(lhs, rhs, evaluate=False)
         if op == "Neq":
