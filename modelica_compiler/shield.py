@@ -267,6 +267,7 @@ def shield_library(library_root: Path, model_file: Path,
     ``class_name`` uses (closure.py), with the function bodies and algorithm sections of the classes
     it uses shielded. Nothing else of the library is read, so nothing else can stop the build.
     """
+    from modelica_compiler import flatten_guard
     from modelica_compiler.closure import used_classes
 
     root = library_root.resolve()
@@ -275,6 +276,7 @@ def shield_library(library_root: Path, model_file: Path,
     if not used or used[0].name != class_name:
         raise BuildError(class_name, f"no such class in the library {root}",
                          "check the class name (qualified, e.g. Library.Examples.Model) and the library directory")
+    flatten_guard.check(library, used)
     library.used_files = sorted({root.parent / cls.path for cls in used})
     replacements: dict[str, list[tuple[int, int, str]]] = {}
     functions = sorted((c for c in used if c.kind == "function" and c.short_base is None),
