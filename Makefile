@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages compliance
 
 all: fmus
 
@@ -87,6 +87,14 @@ bench: fmus
 SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
+
+# A Modelica compliance suite (SUITE=<its package directory>, e.g. a checkout of modelica/Modelica-Compliance's
+# ModelicaCompliance) through the embedded back end: one class per build, in parallel on the local cores;
+# results/compliance.csv (a verdict per test), results/compliance.md (per section). Interrupted runs resume
+# from results/compliance.jsonl. Fails when any test crashes the back end.
+compliance: $(STAMP)
+	@test -n "$(SUITE)" || { echo "make compliance SUITE=<the suite's package directory (holding package.mo)>"; exit 2; }
+	nice $(PY) -m modelica_compiler.compliance $(SUITE) --output results
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
