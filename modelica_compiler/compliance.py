@@ -31,8 +31,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 _TEST_CASE = re.compile(r"TestCase\s*\(\s*shouldPass\s*=\s*(true|false)")
-FIELDS = ("name", "section", "should_pass", "built", "ran", "refused", "why", "assert_failed", "crash",
-          "verdict", "seconds")
+FIELDS = ("name", "section", "should_pass", "built", "ran", "refused", "front_end", "why", "assert_failed",
+          "crash", "verdict", "seconds")
 
 
 @dataclass(frozen=True)
@@ -60,6 +60,7 @@ class Verdict:
     built: bool = False
     ran: bool = False
     refused: bool = False
+    front_end: bool = False     # refused by the front end (rumoca), or by flatten_guard for it
     why: str = ""
     assert_failed: bool = False
     crash: bool = False
@@ -137,6 +138,7 @@ def run_case(package: Path, case_name: str, should_pass: bool, work_dir: Path) -
         fmu = work_dir / "Case.fmu"
     except BuildError as error:
         verdict.refused = True
+        verdict.front_end = error.front_end
         verdict.why = _first_lines(str(error))
         verdict.crash = OWN_FAULT in str(error)
     except Exception as error:  # noqa: BLE001 (the point: every other exception is a crash to count)
@@ -300,18 +302,21 @@ def summary(verdicts: list[Verdict]) -> list[dict]:
         rows.append({"section": section,
                      "should_pass": len(positive), "passed": sum(v.verdict == "pass" for v in positive),
                      "should_fail": len(negative), "rejected": sum(v.verdict == "pass" for v in negative),
+                     "front_end": sum(v.verdict == "fail" and v.front_end for v in positive),
                      "assert_failed": sum(v.assert_failed for v in positive),
                      "crashes": sum(v.crash for v in group)})
     return rows
 
 
 def summary_markdown(rows: list[dict]) -> str:
-    lines = ["| section | shouldPass | pass | % | shouldFail | rejected | % | asserts failed | crashes |",
-             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    lines = ["| section | shouldPass | pass | % | of the rest, refused by the front end | shouldFail | rejected | % "
+             "| asserts failed | crashes |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows:
         pp = f"{100 * r['passed'] / r['should_pass']:.0f}" if r["should_pass"] else "-"
         rp = f"{100 * r['rejected'] / r['should_fail']:.0f}" if r["should_fail"] else "-"
-        lines.append(f"| {r['section']} | {r['should_pass']} | {r['passed']} | {pp} | {r['should_fail']} | "
+        lines.append(f"| {r['section']} | {r['should_pass']} | {r['passed']} | {pp} | {r['front_end']} | "
+                     f"{r['should_fail']} | "
                      f"{r['rejected']} | {rp} | {r['assert_failed']} | {r['crashes']} |")
     return "\n".join(lines) + "\n"
 

@@ -14,6 +14,9 @@ class BuildError(Exception):
     remedy: what the user can do about it.
     """
 
+    front_end = False
+    """True where the front end (rumoca) refused the model, or flatten_guard a construct it flattens wrongly."""
+
     def __init__(self, where: str, problem: str, remedy: str = "") -> None:
         self.where = where
         self.problem = problem

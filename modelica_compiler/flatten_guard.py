@@ -38,8 +38,10 @@ def check(library: Library, used: list[ClassText]) -> None:
         for i, token in enumerate(tokens):
             problem = _problem(library, cls, tokens, i)
             if problem is not None:
-                raise BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, token.pos)}",
-                                 f"{problem}: {FRONT_END}", REMEDY)
+                refused = BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, token.pos)}",
+                                     f"{problem}: {FRONT_END}", REMEDY)
+                refused.front_end = True
+                raise refused
 
 
 def _problem(library: Library, cls: ClassText, tokens: list[mparse.Token], i: int) -> str | None:

@@ -125,7 +125,9 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
             if refusal is not None:
                 places, remedy = refusal
                 problem = "\n  ".join([problem.splitlines()[0], *places])
-            raise BuildError(class_name, problem, remedy) from None
+            refused = BuildError(class_name, problem, remedy)
+            refused.front_end = True
+            raise refused from None
         sources = _source_texts(dae, roots)
     finally:
         copy.cleanup()

@@ -601,7 +601,8 @@ class BodyTranslator:
                                  "Boolean (MLS 11.2.6: conditions of if and while are Boolean scalars)",
                                  "compare it (x > 0) or use a Boolean variable")
             return sympy.Ne(value, 0, evaluate=False)
-        if isinstance(value, sympy.MatrixBase) or (value.is_number and not isinstance(value, sympy.logic.boolalg.Boolean)):
+        if isinstance(value, sympy.MatrixBase) or \
+                (value.is_number and not isinstance(value, sympy.logic.boolalg.Boolean)):
             raise BuildError(self.at(node[-1]), "the condition is not a Boolean scalar (MLS 11.2.6: conditions of "
                              "if and while are Boolean scalars)", "write a scalar Boolean expression")
         return value
