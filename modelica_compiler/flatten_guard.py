@@ -69,7 +69,7 @@ def _problem(library: Library, cls: ClassText, tokens: list[mparse.Token], i: in
                                                             and tokens[i - 1].text not in ("]", ")")):
         local = library.lookup(following.text, cls.name)
         top = library.load(following.text)
-        if local is not None and (top is None or local.name != top.name):
+        if local is not None and top is not None and local.name != top.name:
             return (f"the global name '.{following.text}...' (MLS 5.3.3), which a local lookup finds as "
                     f"{local.name}")
     if token.text == "extends" and following.kind == "ident":

@@ -210,6 +210,10 @@ def _algorithm_sections(cls: ClassText, library: Library) -> list[tuple[int, int
                 raise BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, error.pos)}", error.message,
                                  "assign the whole array (x := {...}), compute the elements in a function, "
                                  "or build with COMPILER=omc") from None
+            if not targets and statements and all(st[0] == "call" and st[1][1] == "assert" for st in statements):
+                # only asserts: the same statements read as assert equations (checked at every evaluation)
+                replacements.append((start, start + len("algorithm"), "equation"))
+                continue
             if not targets:
                 raise BuildError(f"{cls.name}, {mparse.where(cls.path, cls.text, start)}",
                                  "an algorithm section that assigns no variable", "remove it")
