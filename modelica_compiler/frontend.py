@@ -7,6 +7,7 @@ and the when sample(...) equations as discrete updates (discrete.py).
 """
 from __future__ import annotations
 
+import multiprocessing
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -112,11 +113,8 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
     root, file, library, copy = shield_library(library_root, model_file, class_name)
     try:
         roots = library_roots(library_root, root, library_path)
-        session = rumoca.Session(roots=[str(r) for r in roots])
         try:
-            model = session.load(str(_class_file(file, class_name) if len(roots) > 1 else file), model=class_name)
-            flat = model.to_dict("flat")
-            dae = model.to_dict("dae")
+            flat, dae = _load_isolated(roots, _class_file(file, class_name) if len(roots) > 1 else file, class_name)
         except rumoca.RumocaError as error:
             problem = _describe_rumoca_error(error, library.used_files)
             remedy = ("give every unknown exactly one equation (count the equations of the class and its components)"
@@ -133,6 +131,45 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
         copy.cleanup()
     table = FunctionTable(library, class_name) if library.shielded or library.algorithms else None
     return _build_flat_model(class_name, flat, sources, table)
+
+
+def _load_isolated(roots: list[Path], file: Path, class_name: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """rumoca's flat and DAE forms of the class, computed in a forked child process: rumoca 0.10.2
+    crashes the whole process on some models (a segmentation fault on a class extends of a
+    replaceable class, ModelicaCompliance's Redeclare.ClassExtends.ClassExtends), which becomes a
+    refusal naming the front end. RumocaError is raised again here with rumoca's message."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+
+    def load() -> None:
+        try:
+            model = rumoca.Session(roots=[str(r) for r in roots]).load(str(file), model=class_name)
+            sender.send(("ok", model.to_dict("flat"), model.to_dict("dae")))
+        except rumoca.RumocaError as error:
+            sender.send(("error", str(error), None))
+        except Exception as error:  # noqa: BLE001 (handed to the parent, whose own_fault reports it)
+            sender.send(("exception", f"{type(error).__name__}: {error}", None))
+
+    child = context.Process(target=load, daemon=True)
+    child.start()
+    sender.close()
+    try:
+        outcome, first, second = receiver.recv()
+    except EOFError:
+        child.join()
+        refused = BuildError(class_name, f"rumoca 0.10.2, the front end, crashed on this model (exit "
+                             f"{child.exitcode}) instead of refusing or flattening it",
+                             "build with COMPILER=omc, or simplify the class's redeclarations and class extends")
+        refused.front_end = True
+        raise refused from None
+    finally:
+        receiver.close()
+    child.join()
+    if outcome == "error":
+        raise rumoca.RumocaError(first)
+    if outcome == "exception":
+        raise RuntimeError(f"reading rumoca's result: {first}")
+    return first, second
 
 
 def _describe_rumoca_error(error: Exception, files: list[Path]) -> str:

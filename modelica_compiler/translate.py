@@ -43,6 +43,13 @@ def as_number(value: sympy.Basic) -> sympy.Basic:
     return value
 
 
+def as_boolean(value: sympy.Basic) -> sympy.Basic:
+    """A Boolean operand as a sympy Boolean: a Boolean function's result (held as 1/0) becomes value != 0."""
+    if isinstance(value, (bool, sympy.logic.boolalg.Boolean, sympy.Symbol)):
+        return value       # a Boolean variable's symbol stands for itself, as before
+    return sympy.Ne(value, 0, evaluate=False)
+
+
 def _multiply(a: sympy.Basic, b: sympy.Basic) -> sympy.Basic:
     """Modelica's *: scalar products of vectors, matrix-vector and matrix-matrix products."""
     if isinstance(a, Matrix) and isinstance(b, Matrix):
@@ -226,8 +233,8 @@ class Translator:
             return operand
         if op == "Not":
             if isinstance(operand, Matrix):     # elementwise on Boolean arrays (MLS 10.6.9)
-                return Matrix(*operand.shape, lambda i, j: sympy.Not(operand[i, j]))
-            return sympy.Not(operand)
+                return Matrix(*operand.shape, lambda i, j: sympy.Not(as_boolean(operand[i, j])))
+            return sympy.Not(as_boolean(operand))
         raise BuildError(self.where, f"unsupported unary operator {op}", "use -, + or not")
 
     def _Binary(self, body: dict[str, Any], events: bool) -> sympy.Basic:
@@ -247,8 +254,8 @@ class Translator:
                 if not (isinstance(lhs, Matrix) and isinstance(rhs, Matrix) and lhs.shape == rhs.shape):
                     raise BuildError(self.where, f"'{op.lower()}' of operands of different sizes",
                                      "give both operands the same size (MLS 10.6.9)")
-                return Matrix(*lhs.shape, lambda i, j: logical(lhs[i, j], rhs[i, j]))
-            return logical(lhs, rhs)
+                return Matrix(*lhs.shape, lambda i, j: logical(as_boolean(lhs[i, j]), as_boolean(rhs[i, j])))
+            return logical(as_boolean(lhs), as_boolean(rhs))
         if op == "Eq":
             return sympy.Eq(lhs, rhs, evaluate=False)
         if op == "Neq":
