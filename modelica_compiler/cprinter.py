@@ -62,6 +62,9 @@ class ModelCodePrinter(C99CodePrinter):
 
     def code(self, expr: sympy.Basic) -> str:
         """C for ``expr``; BuildError for anything C cannot express."""
+        if isinstance(expr, sympy.Basic) and expr.has(sympy.I):
+            raise BuildError(self.where, f"the expression {expr} is not real (a constant such as sqrt(-1) "
+                             "evaluated when the model was flattened)", "give the function an argument in its domain")
         text = self.doprint(expr)
         if self._not_supported:
             names = ", ".join(sorted(str(e) for e in self._not_supported))

@@ -15,6 +15,8 @@ build uses (closure.py); they over-approximate, so some correct models are refus
 - a global name ``.P.C`` whose first part a local lookup finds elsewhere (MLS 5.3.3): rumoca looks
   it up locally;
 - a modification of a class in an extends clause, ``extends A(B(x = 4))`` (MLS 7.2): rumoca drops it;
+- an inner component whose class has outer elements (nested inner/outer, MLS 5.4): rumoca resolves
+  the nested outer elements to the wrong inner;
 - a short package definition with a modification, ``package M2 = M1(y = 200)`` (MLS 4.5.1): rumoca
   drops it where the package is used through a redeclaration.
 """
@@ -74,6 +76,18 @@ def _problem(library: Library, cls: ClassText, tokens: list[mparse.Token], i: in
                     f"{local.name}")
     if token.text == "extends" and following.kind == "ident":
         return _extends_problem(library, cls, tokens, i + 1)
+    if token.text == "inner" and following.kind == "ident":
+        j = i + 1
+        while tokens[j].text in _COMPONENT_PREFIXES:
+            j += 1
+        name, _ = _dotted(tokens, j)
+        inner_class = library.lookup(name.split(".")[0], cls.name)
+        for part in name.split(".")[1:]:
+            inner_class = library.load(f"{inner_class.name}.{part}") if inner_class is not None else None
+        if inner_class is not None and any(t.text == "outer" for t in
+                                           mparse.tokenize(inner_class.text, inner_class.start, inner_class.end)):
+            return (f"an inner component of class {inner_class.name}, which has outer elements itself "
+                    "(nested inner/outer, MLS 5.4)")
     return None
 
 
