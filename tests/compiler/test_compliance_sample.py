@@ -35,3 +35,29 @@ def test_the_sample_holds_its_verdicts(tmp_path):
         if got != want:
             changed.append(f"{v.name}: expected {want}, got {got} ({v.why[:200]})")
     assert not changed, "\n".join(changed)
+
+
+def _total(summary: Path) -> dict[str, int]:
+    """The 'total' row of a compliance.md table."""
+    header = None
+    for line in summary.read_text().splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if cells and cells[0] == "section":
+            header = cells
+        elif header and cells and cells[0] == "total":
+            row = dict(zip(header, cells))
+            return {"should_pass": int(row["shouldPass"]), "passed": int(row["pass"]),
+                    "should_fail": int(row["shouldFail"]), "rejected": int(row["rejected"]),
+                    "asserts": int(row["asserts failed"]), "crashes": int(row["crashes"])}
+    raise AssertionError(f"no total row in {summary}")
+
+
+def test_the_readmes_suite_figures_are_the_recorded_runs():
+    """The figures the READMEs give are those of the whole-suite runs recorded in tests/compliance
+    (results/compliance.md of `make compliance`, copied there; the baseline from the code before issue 25)."""
+    readmes = [(Path(__file__).parents[2] / name).read_text() for name in ("README.md", "modelica_compiler/README.md")]
+    for name in ("suite_after.md", "suite_before.md"):
+        t = _total(SAMPLE / name)
+        for text in readmes:
+            assert f"{t['passed']} of {t['should_pass']}" in text, (name, t)
+            assert f"{t['rejected']} of {t['should_fail']}" in text, (name, t)
