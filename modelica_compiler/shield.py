@@ -128,7 +128,7 @@ def scan_classes(text: str, path: str, library: Library) -> None:
                 qualified = ".".join(([within] if within else []) + [s[0] for s in stack] + [name])
                 library.classes[qualified] = ClassText(qualified, kind, path, text, start, tokens[i + 2].pos + 1)
             i += 2
-        elif token.text in _CLASS_KINDS and (i == 0 or tokens[i - 1].text != "end") and \
+        elif token.text in _CLASS_KINDS and (i == 0 or tokens[i - 1].text not in ("end", "(", ",", "=")) and \
                 tokens[i + 1].kind == "ident" and not (token.text == "operator" and tokens[i + 1].text in _CLASS_KINDS):
             start_index = i
             while start_index > 0 and tokens[start_index - 1].text in _PREFIXES:
