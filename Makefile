@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce records ssp closed-loops guide clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce records ssp closed-loops guide clean distclean venv system-packages test-packages compliance
 
 all: fmus
 
@@ -111,7 +111,7 @@ guide: fmus
 # FMUCHECK=/path/to/fmuCheck.linux64 also checks the closed-loop and controller FMUs (0 warnings, 0 errors).
 closed-loops: ssp
 	$(PY) -m orchestrator.studies.closed_loop_models --output results/closed_loop_models.csv --ssp results/ssp \
-		$(if $(FMUCHECK),--fmucheck $(FMUCHECK))
+		$(if $(FMUCHECK),--fmucheck $(FMUCHECK)) compliance
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

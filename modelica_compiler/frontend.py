@@ -7,6 +7,7 @@ and the when sample(...) equations as discrete updates (discrete.py).
 """
 from __future__ import annotations
 
+import multiprocessing
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -109,35 +110,72 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
     library_path: further directories holding packages it uses (as MODELICAPATH, Modelica 3.6 section 13.3.3).
     Raises BuildError naming the class for Modelica errors and unsupported constructs.
     """
-    root, file, library, copy = shield_library(library_root, model_file)
+    root, file, library, copy = shield_library(library_root, model_file, class_name)
     try:
         roots = library_roots(library_root, root, library_path)
-        session = rumoca.Session(roots=[str(r) for r in roots])
         try:
-            model = session.load(str(_class_file(file, class_name) if len(roots) > 1 else file), model=class_name)
-            flat = model.to_dict("flat")
-            dae = model.to_dict("dae")
+            flat, dae = _load_isolated(roots, _class_file(file, class_name) if len(roots) > 1 else file, class_name)
         except rumoca.RumocaError as error:
-            problem = _describe_rumoca_error(error, model_file)
+            problem = _describe_rumoca_error(error, library.used_files)
             remedy = ("give every unknown exactly one equation (count the equations of the class and its components)"
                       if "unbalanced" in problem else "fix the Modelica source at the position given")
-            refusal = arrays.rumoca_refusal(problem, _model_files(model_file), class_name)
+            refusal = arrays.rumoca_refusal(problem, library.used_files, class_name)
             if refusal is not None:
                 places, remedy = refusal
                 problem = "\n  ".join([problem.splitlines()[0], *places])
-            raise BuildError(class_name, problem, remedy) from None
+            refused = BuildError(class_name, problem, remedy)
+            refused.front_end = True
+            raise refused from None
         sources = _source_texts(dae, roots)
     finally:
-        if copy is not None:
-            copy.cleanup()
+        copy.cleanup()
     table = FunctionTable(library, class_name) if library.shielded or library.algorithms else None
     return _build_flat_model(class_name, flat, sources, table)
 
 
-def _describe_rumoca_error(error: Exception, model_file: Path) -> str:
-    """rumoca's message, plus file:line:column of syntax errors (its CompileError has none)."""
+def _load_isolated(roots: list[Path], file: Path, class_name: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """rumoca's flat and DAE forms of the class, computed in a forked child process: rumoca 0.10.2
+    crashes the whole process on some models (a segmentation fault on a class extends of a
+    replaceable class, ModelicaCompliance's Redeclare.ClassExtends.ClassExtends), which becomes a
+    refusal naming the front end. RumocaError is raised again here with rumoca's message."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+
+    def load() -> None:
+        try:
+            model = rumoca.Session(roots=[str(r) for r in roots]).load(str(file), model=class_name)
+            sender.send(("ok", model.to_dict("flat"), model.to_dict("dae")))
+        except rumoca.RumocaError as error:
+            sender.send(("error", str(error), None))
+        except Exception as error:  # noqa: BLE001 (handed to the parent, whose own_fault reports it)
+            sender.send(("exception", f"{type(error).__name__}: {error}", None))
+
+    child = context.Process(target=load, daemon=True)
+    child.start()
+    sender.close()
+    try:
+        outcome, first, second = receiver.recv()
+    except EOFError:
+        child.join()
+        refused = BuildError(class_name, f"rumoca 0.10.2, the front end, crashed on this model (exit "
+                             f"{child.exitcode}) instead of refusing or flattening it",
+                             "build with COMPILER=omc, or simplify the class's redeclarations and class extends")
+        refused.front_end = True
+        raise refused from None
+    finally:
+        receiver.close()
+    child.join()
+    if outcome == "error":
+        raise rumoca.RumocaError(first)
+    if outcome == "exception":
+        raise RuntimeError(f"reading rumoca's result: {first}")
+    return first, second
+
+
+def _describe_rumoca_error(error: Exception, files: list[Path]) -> str:
+    """rumoca's message, plus file:line:column of syntax errors in ``files`` (the files the build
+    read; rumoca's CompileError has no position)."""
     lines = [str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__]
-    files = _model_files(model_file)
     for path in files:
         for diagnostic in rumoca.validate_source(path.read_text(), filename=str(path)):
             if diagnostic.level == "error":
@@ -152,11 +190,6 @@ def _describe_rumoca_error(error: Exception, model_file: Path) -> str:
     if len(lines) == 1:
         lines += _places_of_quoted_names(lines[0], files)
     return "\n  ".join(lines)
-
-
-def _model_files(model_file: Path) -> list[Path]:
-    """The .mo files of the package that model_file (a package.mo or a single file) opens."""
-    return sorted(model_file.parent.rglob("*.mo")) if model_file.name == "package.mo" else [model_file]
 
 
 def _places_of_quoted_names(message: str, files: list[Path], most: int = 3) -> list[str]:
@@ -457,8 +490,18 @@ def _equations(class_name: str, raw_equations: list[tuple[dict[str, Any], dict[s
         origin = _origin(raw_variables[name].get("source_span"), sources, f"declaration of {name}")
         translator.where = f"{class_name}, {origin}"
         value = translator.expression(raw_variables[name]["binding"])
-        residual = translator.symbols[name] - (value.applyfunc(as_number) if isinstance(value, Matrix)
-                                               else as_number(value))
+        variable = translator.symbols[name]
+        if isinstance(variable, Matrix) != isinstance(value, Matrix) or \
+                (isinstance(value, Matrix) and len(value) != len(variable)):
+            shape = lambda v: f"an array of size {v.shape}" if isinstance(v, Matrix) else "a scalar"  # noqa: E731
+            raise BuildError(translator.where, f"'{name}' is {shape(variable)}, its binding {shape(value)} "
+                             "(MLS 10.1: a binding has the size of its variable)", "give them the same size")
+        if isinstance(value, Matrix) and value.shape != variable.shape:
+            if min(value.shape) != 1 or min(variable.shape) != 1:
+                raise BuildError(translator.where, f"'{name}' has the size {variable.shape}, its binding "
+                                 f"{value.shape} (MLS 10.1)", "give them the same size")
+            value = Matrix(*variable.shape, list(value))      # a vector bound to an n x 1 or 1 x n matrix
+        residual = variable - value.applyfunc(as_number) if isinstance(value, Matrix) else variable - as_number(value)
         equations += [Equation(residual=r, origin=o) for r, o in _element_equations(residual, origin)]
     return equations
 
