@@ -29,6 +29,6 @@ to parameters with units.</li>
 </ul>
 <h4>Diagrams</h4>
 <p>Sources on the left, junctions in the middle with their storage (I, C) and dissipative (R) elements above and
-below them, outputs on the right, with the topology of the paper's Eqs 1-10 (Figure 2 shows the same bond graphs,
-with the one-wheel vehicle attached). Signal wires are blue, bonds black.</p></html>"));
+below them, outputs on the right, with the topology of the paper's Eqs 1-10. The layout is ours: the paper's Figure 2, which draws these bond
+graphs with the one-wheel vehicle attached, was not in the text we had, so the diagrams are not a copy of it. Signal wires are blue, bonds black.</p></html>"));
 end Conventions;

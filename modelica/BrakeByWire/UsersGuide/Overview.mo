@@ -10,7 +10,8 @@ class Overview "Overview of the library"
 the sources Se, Sf, MSe, MSf, the elements R, C, I, TF, MTF, GY and the nonlinear elements of the actuators
 (turbulent orifice, one-sided contact stiffness, LuGre friction, self-reinforcing wedge), after Cellier's BondLib.</li>
 <li><a href=\"modelica://BrakeByWire.Actuators\">Actuators</a>: EHB (Eqs 1-4), EMB (Eqs 8, 10) and EWB (Eqs 9, 10),
-each a bond graph laid out as the paper's Figure 2 and compilable to an FMU on its own.</li>
+each a bond graph with the topology of Eqs 1-10, laid out by us (the paper's Figure 2 was not in the text we
+had), and compilable to an FMU on its own.</li>
 <li><a href=\"modelica://BrakeByWire.Vehicle\">Vehicle</a>: the one-wheel vehicle with a Burckhardt tyre and a disc brake.</li>
 <li><a href=\"modelica://BrakeByWire.Control\">Control</a>: the sampled (20 kHz) controllers of the closed loops and the force reference.</li>
 <li><a href=\"modelica://BrakeByWire.Blocks\">Blocks</a>: the few signal blocks the examples and controllers need.</li>

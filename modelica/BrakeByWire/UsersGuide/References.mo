@@ -4,8 +4,8 @@ class References "References"
   annotation (Documentation(info="<html>
 <ol>
 <li>E. Arasteh and F. Assadian: A Comparative Analysis of Brake-by-Wire Smart Actuators Using Optimization Strategies.
-<i>Energies</i> 15 (2022) 634, doi:10.3390/en15020634. The equations, Table 1, Figure 2 (bond graphs) and the results
-this library reproduces.</li>
+<i>Energies</i> 15 (2022) 634, doi:10.3390/en15020634. The equations, Table 1 and the results this library
+reproduces (its Figure 2, the bond graphs, was not in the text we had).</li>
 <li>J. Zhao, D. Song, B. Zhu, Z. Chen, Y. Sun: Nonlinear Backstepping Control of Electro-Hydraulic Brake System Based on
 Bond Graph Model. <i>IEEE Access</i> 8 (2020) 19100-19112. The EHB model the paper follows.</li>
 <li>X. Wang, S. Lin, S. Wang: Dynamic Friction Parameter Identification Method with LuGre Model for Direct-Drive Rotary

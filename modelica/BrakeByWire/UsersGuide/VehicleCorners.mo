@@ -4,7 +4,7 @@ class VehicleCorners "Vehicle corners: each actuator braking the one-wheel vehic
   annotation (Documentation(info="<html>
 <p><a href=\"modelica://BrakeByWire.Vehicle.EHBCorner\">Vehicle.EHBCorner</a>,
 <a href=\"modelica://BrakeByWire.Vehicle.EMBCorner\">EMBCorner</a> and
-<a href=\"modelica://BrakeByWire.Vehicle.EWBCorner\">EWBCorner</a> put the one-wheel vehicle of the paper's Figure 2 into
+<a href=\"modelica://BrakeByWire.Vehicle.EWBCorner\">EWBCorner</a> put the one-wheel vehicle (which the paper's bond graphs also carry) into
 each actuator's bond graph. Each extends its actuator (same parameters, input and outputs, same equations) and
 <a href=\"modelica://BrakeByWire.Vehicle.BaseClasses.PartialCorner\">PartialCorner</a>, which adds the
 <a href=\"modelica://BrakeByWire.Vehicle.QuarterCar\">QuarterCar</a> (wheel inertia, bearing, Burckhardt tyre, quarter-car

@@ -11,6 +11,8 @@ Read, in this order:</p>
 <li><a href=\"modelica://BrakeByWire.UsersGuide.ModellingChoices\">Modelling choices</a>: where the paper's printed equations need a reading;</li>
 <li><a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">Parameters</a>: where each value comes from;</li>
 <li><a href=\"modelica://BrakeByWire.UsersGuide.References\">References</a>;</li>
-<li><a href=\"modelica://BrakeByWire.UsersGuide.ReleaseNotes\">Release notes</a>.</li>
+<li><a href=\"modelica://BrakeByWire.UsersGuide.ReleaseNotes\">Release notes</a>;</li>
+<li><a href=\"modelica://BrakeByWire.UsersGuide.Contact\">Contact</a>;</li>
+<li><a href=\"modelica://BrakeByWire.UsersGuide.License\">License</a>.</li>
 </ul></html>"));
 end UsersGuide;
