@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle docs clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -12,7 +12,7 @@ all: fmus
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --quiet --upgrade pip
-	$(VENV)/bin/pip install --quiet -e '.[test]'
+	$(VENV)/bin/pip install --quiet -e '.[test,docs]'
 	touch $@
 
 venv: $(STAMP)
@@ -29,9 +29,21 @@ test: $(STAMP) system-packages test-packages fmus
 imports: $(STAMP)
 	PYTHONPATH=tests $(VENV)/bin/lint-imports
 
-# Debian packages, installed only when missing (CI runs as root on a fresh machine): the mingw-w64
-# cross compiler for the win64 binaries (CVODE is compiled from modelica_compiler/sundials);
-# for the tests also wine (they run the win64 DLLs) and CMake (they build FMUs from sources/).
+# PLATFORMS: the embedded back end's binaries (linux64, win64). Given on the command line (or in the
+# environment) it is remembered in .platforms for the next make; otherwise the remembered value, else both.
+PLATFORMS_FILE := .platforms
+ifneq ($(filter command line environment,$(origin PLATFORMS)),)
+$(shell echo '$(PLATFORMS)' > $(PLATFORMS_FILE))
+else
+ALL_PLATFORMS := linux64,win64
+PLATFORMS := $(or $(shell cat $(PLATFORMS_FILE) 2>/dev/null),$(ALL_PLATFORMS))
+endif
+
+# Debian packages, installed only when missing (needs root and apt; CI runs as root on a fresh machine):
+# the mingw-w64 cross compiler for the win64 binaries (CVODE is compiled from modelica_compiler/sundials);
+# for the tests CMake (they build FMUs from sources/) and, whatever PLATFORMS says, wine and mingw-w64:
+# the test suite builds the win64 binaries itself and runs them under wine (it skips, saying why, where
+# wine cannot start).
 SYSTEM_PACKAGES = $(if $(findstring win64,$(PLATFORMS)),gcc-mingw-w64-x86-64-win32)
 TEST_PACKAGES := wine64 gcc-mingw-w64-x86-64-win32 cmake
 define install_missing
@@ -48,16 +60,17 @@ system-packages:
 test-packages:
 	$(call install_missing,$(TEST_PACKAGES))
 
-# FMI 2.0 FMUs (ME + CS) of the actuators. COMPILER=auto uses OpenModelica when omc is installed
-# and the embedded back end otherwise; COMPILER=omc or COMPILER=embedded forces one. PLATFORMS:
-# the embedded back end's binaries (linux64, win64; OpenModelica keeps its own platform handling).
-COMPILER ?= auto
-PLATFORMS ?= linux64,win64
+# FMI 2.0 FMUs (ME + CS) of the actuators, controllers and corners. The embedded back end is the
+# default; COMPILER=omc uses OpenModelica (written, but not tested here: omc cannot be installed on
+# these machines) and COMPILER=auto OpenModelica when omc is installed. The recipe says which it uses.
+# PLATFORMS (above): the embedded back end's binaries (OpenModelica keeps its own platform handling).
+COMPILER ?= embedded
 fmus: $(STAMP) system-packages
+	@echo "make fmus: back end $(COMPILER), platforms $(PLATFORMS)$(if $(filter embedded,$(COMPILER)),$(if $(shell command -v omc),; omc is installed but not used: COMPILER=omc builds with OpenModelica (untested here)))"
 	$(PY) -m orchestrator.fmi.build --compiler $(COMPILER) --platforms $(PLATFORMS)
 
 # Figures 6 and 8-13 and results/closed_loop.csv for Table 1's parameter sets.
-figures: $(STAMP)
+figures: fmus
 	$(PY) -m orchestrator figures --output results
 
 # Both optimizations for the three actuators, Tables 1-3, Figures 8-13 with our sets, the four-objective
@@ -88,8 +101,12 @@ SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
 
+# The documentation site (mkdocs.yml, docs/) into build/site; --strict: a warning fails the build.
+docs: $(STAMP)
+	$(VENV)/bin/mkdocs build --strict --site-dir build/site
+
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
 
 distclean: clean
-	rm -rf $(VENV) *.egg-info
+	rm -rf $(VENV) *.egg-info $(PLATFORMS_FILE)

@@ -27,12 +27,14 @@ print(json.dumps({"package": orchestrator.__file__, "modelica": str(paths.MODELI
 
 def test_an_installed_copy_run_elsewhere_finds_modelica_and_fmus(tmp_path):
     # pip builds in the source tree (setuptools writes build/ and *.egg-info there), so it builds from a
-    # copy of what a source distribution holds, leaving the checkout untouched.
+    # copy of what a source distribution holds, leaving the checkout untouched. Without build isolation,
+    # with the setuptools of the environment (pinned in the test extra): an isolated build would fetch
+    # setuptools from the package registry, and make test needs no network beyond the set-up step.
     source = tmp_path / "source"
     shutil.copytree(CHECKOUT, source, ignore=shutil.ignore_patterns(".git", ".venv", "build", "fmus", "results",
                                                                      "*.egg-info", "__pycache__"))
     site = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation",
                     "--target", str(site), str(source)], check=True, cwd=tmp_path, capture_output=True)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()

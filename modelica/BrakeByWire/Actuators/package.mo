@@ -1,5 +1,5 @@
 within BrakeByWire;
-package Actuators "The three brake-by-wire actuators as bond graphs (Figure 2 of the paper)"
+package Actuators "The three brake-by-wire actuators as bond graphs (the topology of Eqs 1-10)"
   annotation (Documentation(info="<html>
 <p>Each actuator is a complete model that compiles to an FMU on its own. Inputs, outputs and
 parameters are at the top level, named in the paper's notation; defaults are Table 1's initial set and
