@@ -1,77 +1,36 @@
-"""Command line: ``python -m orchestrator {simulate,figures} ...``; every command is a plain function too."""
+"""Command line: ``python -m orchestrator {simulate,stop,figures,optimize} ...``.
+
+Each command only calls a plain function a notebook can call too: ``simulate``
+(``orchestrator.studies.simulate``), ``vehicle_stop`` (``orchestrator.studies.stop``),
+``write_closed_loop_results`` and ``write_bode_figures`` (figures) and ``optimize``
+(``orchestrator.studies.optimize``).
+"""
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
+import warnings
 from pathlib import Path
-from typing import Callable
 
 from orchestrator import ACTUATORS
-from orchestrator.loop import fastloop
-from orchestrator.errors import ClosedLoopFailure, MachineryFailure
-from orchestrator.loop.closed_loop import run
 from orchestrator.control.youla import DesignError
-from orchestrator.fmi.plant import FMUPlant
-from orchestrator.loop.metrics import metrics
+from orchestrator.errors import ClosedLoopFailure, MachineryFailure
+from orchestrator.physics.parameters import PARAMETER_SETS, OutsideTable1Bounds
+from orchestrator.physics.roads import ROADS
+from orchestrator.physics.scenarios import SCENARIOS
 from orchestrator.studies.optimization.log import FolderInUse
-from orchestrator.studies.outputs import check_output_file
-from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
-from orchestrator.physics.scenarios import SCENARIOS, scenario
-
-
-PLANTS = {
-    "fast": "the compiled closed loop over the plant FMU's Model Exchange interface (fastloop)",
-    "fmu": "the Python master over the plant FMU's Co-Simulation interface (FMUPlant)",
-    "reference": "the Python master over the Python reference equations (ReferencePlant)",
-}
-"""The ways ``simulate`` can run a closed loop; 'fast' is the default (what the optimizer runs)."""
-
-
-class OutputWriteError(OSError):
-    """The run finished but its signals could not be written; ``metrics`` holds its result."""
-
-    def __init__(self, message: str, metrics: dict):
-        super().__init__(message)
-        self.metrics = metrics
-
-
-def simulate(actuator: str, set_name: str = "initial", scenario_name: str = "step",
-             overrides: dict[str, float] | None = None, output: Path | None = None, plant: str = "fast",
-             show: Callable[[dict], None] | None = None) -> dict:
-    """One closed loop on ``plant`` (a key of PLANTS); writes its signals to ``output`` (CSV) when
-    given and returns the metrics. Every input, the output path included, is checked before the
-    run (ValueError naming what is wrong). ``show`` gets the metrics before the CSV is written; a
-    write that fails raises OutputWriteError, which carries them."""
-    if plant not in PLANTS:
-        raise ValueError(f"unknown plant {plant!r}: choose one of {', '.join(PLANTS)}")
-    params = check_values(actuator, {**parameter_set(actuator, set_name), **(overrides or {})})
-    run_scenario = scenario(scenario_name)
-    if output is not None:
-        check_output_file(output)
-    if plant == "fast":
-        result = fastloop.run(actuator, params, run_scenario, checked=True)
-    elif plant == "fmu":
-        with FMUPlant(actuator) as fmu:
-            result = run(actuator, params, run_scenario, plant=fmu, checked=True)
-    else:
-        result = run(actuator, params, run_scenario, checked=True)
-    values = dataclasses.asdict(metrics(result))
-    if show is not None:
-        show(values)
-    if output is not None:
-        try:
-            result.frame.to_csv(output, index=False)
-        except OSError as err:
-            raise OutputWriteError(f"the signals could not be written to {output} ({err.strerror or err}); the run's "
-                                   f"metrics: {values}", values) from None
-    return values
+from orchestrator.studies.simulate import PLANTS, OutputWriteError, simulate
+from orchestrator.studies.stop import STOP_PLANTS, vehicle_stop
 
 
 def _print_metrics(values: dict) -> None:
     for key, value in values.items():
         print(f"{key:>16} = {value:.6g}", flush=True)
+
+
+def _print_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"warning: {message}", file=sys.stderr, flush=True)
 
 
 def _overrides(pairs: list[str]) -> dict[str, float]:
@@ -100,6 +59,16 @@ def main(argv: list[str] | None = None) -> int:
     sim.add_argument("--plant", default="fast", choices=tuple(PLANTS),
                      help="fast: compiled loop over the plant FMU (default); fmu: Python master over the plant "
                           "FMU; reference: Python master over the reference equations")
+    stop = commands.add_parser("stop", help="the one-wheel vehicle stopped by one actuator: metrics to stdout")
+    stop.add_argument("--actuator", required=True, choices=ACTUATORS)
+    stop.add_argument("--set", default="initial", choices=PARAMETER_SETS, help="Table 1 parameter set")
+    stop.add_argument("--road", default="dry_asphalt", choices=tuple(ROADS))
+    stop.add_argument("--abs", action="store_true", help="the ABS slip loop on")
+    stop.add_argument("--demand", type=float, help="deceleration demand [m/s^2] (default: the most the road allows)")
+    stop.add_argument("--v-start", type=float, default=100 / 3.6, help="initial speed [m/s] (default 100 km/h)")
+    stop.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                      help="override one parameter (SI units); repeatable")
+    stop.add_argument("--plant", default="fast", choices=tuple(STOP_PLANTS))
     fig = commands.add_parser("figures", help="Figures 6 and 8-13 and closed_loop.csv for Table 1's sets")
     fig.add_argument("--output", type=Path, default=Path("results"), help="directory (default results/)")
     fig.add_argument("--workers", type=int, default=2)
@@ -111,17 +80,29 @@ def main(argv: list[str] | None = None) -> int:
     opt.add_argument("--seed", type=int, help="search seed (default: the budget's)")
     opt.add_argument("--actuator", action="append", choices=ACTUATORS, help="restrict to these (repeatable)")
     args = parser.parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", OutsideTable1Bounds)
+        warnings.showwarning = _print_warning
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         if args.command == "simulate":
             print(f"plant: {args.plant}, {PLANTS[args.plant]}", flush=True)
             simulate(args.actuator, args.set, args.scenario, _overrides(args.param), args.output, args.plant,
                      show=_print_metrics)
+        elif args.command == "stop":
+            print(f"plant: {args.plant}, {STOP_PLANTS[args.plant]}", flush=True)
+            run = vehicle_stop(args.actuator, args.set, args.road, slip_control=args.abs, demand=args.demand,
+                               v_start=args.v_start, overrides=_overrides(args.param), plant=args.plant)
+            print(run.metrics.status, flush=True)
+            _print_metrics({k: v for k, v in run.metrics.as_dict().items() if isinstance(v, float)})
         elif args.command == "optimize":
-            from orchestrator.studies.optimize import run_optimizations
+            from orchestrator.studies.optimize import optimize
 
-            summary = run_optimizations(args.output, quick=args.quick, workers=args.workers,
-                                        scheduler=args.scheduler, seed=args.seed,
-                                        actuators=tuple(args.actuator or ACTUATORS))
+            summary = optimize(args.output, quick=args.quick, workers=args.workers, scheduler=args.scheduler,
+                               seed=args.seed, actuators=tuple(args.actuator or ACTUATORS))
             print(f"optimization finished in {summary['total_wall_s']:.1f} s; see {args.output}/report.md")
         else:
             from orchestrator.control.figures import write_bode_figures

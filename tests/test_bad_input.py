@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from orchestrator import ACTUATORS
-from orchestrator.__main__ import simulate
+from orchestrator.studies.simulate import simulate
 from orchestrator.errors import ClosedLoopFailure
 from orchestrator.loop.master import WALL_BUDGET
 from orchestrator.control.youla import DesignError

@@ -23,9 +23,17 @@ def test_simulate_writes_signals_with_units_and_prints_metrics(tmp_path, capsys)
     assert "E_usage_J" in printed and "settling_time_s" in printed
 
 
-def test_bad_parameter_fails_fast_with_the_bound(capsys):
-    assert main(["simulate", "--actuator", "EMB", "--param", "K_t=3"]) == 2
-    assert "outside Table 1's bounds [0.05, 0.52]" in capsys.readouterr().err
+def test_a_value_that_is_not_physical_fails_fast_with_its_range(capsys):
+    assert main(["simulate", "--actuator", "EMB", "--param", "K_t=-3"]) == 2
+    assert "EMB.K_t = -3 N.m/A is not physical" in capsys.readouterr().err
+
+
+def test_a_value_outside_table1s_bounds_runs_with_a_warning_naming_the_bound(capsys):
+    # alpha = 0.5 rad (28.6 deg) is a physical wedge, outside the paper's box [10, 24.5] deg.
+    assert main(["simulate", "--actuator", "EWB", "--param", "alpha=0.5"]) == 0
+    printed = capsys.readouterr()
+    assert "warning: EWB.alpha = 0.5 rad is outside Table 1's bounds [0.174533, 0.427606] rad" in printed.err
+    assert "E_usage_J" in printed.out
 
 
 def test_table_and_figures_from_cases(tmp_path):

@@ -63,7 +63,7 @@ def test_make_optimize_refuses_a_damaged_fmu_before_any_search(fmus, tmp_path, m
     monkeypatch.setattr(optimize, "fmu_path", lambda actuator: fmus / f"{actuator}.fmu")
     started = time.perf_counter()
     with pytest.raises(FMUFileError, match="EMB.fmu: the FMU is damaged: not a readable zip"):
-        optimize.run_optimizations(tmp_path / "results", quick=True, workers=1, actuators=("EMB",),
+        optimize.optimize(tmp_path / "results", quick=True, workers=1, actuators=("EMB",),
                                    progress=False)
     assert time.perf_counter() - started < 5
     assert not (tmp_path / "results" / "optimization_quick").exists()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 import shutil
 from pathlib import Path
@@ -173,9 +174,9 @@ def test_modelica_defaults_match_python_parameters(model, class_name):
         assert info.value == pytest.approx(p.value, rel=1e-12, abs=1e-300), f"{class_name}.{p.name}"
         assert info.unit == p.unit, f"{class_name}.{p.name}: unit {info.unit!r} != {p.unit!r}"
         assert info.description, f"{class_name}.{p.name} has no description"
-        if p.optimized:
-            assert (info.min, info.max) == (pytest.approx(p.lower), pytest.approx(p.upper)), \
-                f"{class_name}.{p.name}: bounds differ from Table 1"
+        if p.optimized:     # min/max: the physical domain; Table 1's bounds are the optimizer's box
+            upper = None if math.isinf(p.domain.upper) else pytest.approx(p.domain.upper)
+            assert (info.min, info.max) == (p.domain.lower, upper), f"{class_name}.{p.name}: min/max are not its domain"
 
 
 def broken_copy(tmp_path: Path, relative: str, old: str, new: str) -> Path:

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from orchestrator.studies.objectives import objective
-from orchestrator.studies.optimize import run_optimizations
+from orchestrator.studies.optimize import optimize
 from orchestrator.physics.parameters import parameter_set
 
 from pins.update import OPTIMIZATION_PINS
@@ -24,7 +24,7 @@ PIN_TOLERANCE = 0.005
 @pytest.fixture(scope="module")
 def first_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("first")
-    summary = run_optimizations(out, quick=True, workers=2, actuators=ACTUATORS, progress=False)
+    summary = optimize(out, quick=True, workers=2, actuators=ACTUATORS, progress=False)
     return out, summary
 
 
@@ -76,7 +76,7 @@ def test_same_seed_gives_identical_tables(first_run, tmp_path):
     """The EMB again, on one worker instead of two: the same rows of every table and the same front (one
     actuator, since each actuator's searches are independent; all three again took 27 s of make test)."""
     out, _ = first_run
-    run_optimizations(tmp_path, quick=True, workers=1, actuators=("EMB",), progress=False)
+    optimize(tmp_path, quick=True, workers=1, actuators=("EMB",), progress=False)
     for name in ("table1.csv", "table2.csv", "table3.csv"):
         first, again = pd.read_csv(out / name), pd.read_csv(tmp_path / name)
         assert set(again["actuator"]) == {"EMB"}, name
@@ -90,7 +90,7 @@ def test_a_resumed_run_reruns_nothing_and_ends_the_same(first_run, tmp_path):
     log = tmp_path / "optimization_quick" / "EMB_nonlinear.jsonl"
     lines = log.read_text().splitlines()
     log.write_text("\n".join(lines[: len(lines) // 2]) + "\n" + lines[len(lines) // 2][:25])  # cut mid-record
-    resumed = run_optimizations(tmp_path, quick=True, workers=2, actuators=ACTUATORS, progress=False)
+    resumed = optimize(tmp_path, quick=True, workers=2, actuators=ACTUATORS, progress=False)
     for name in ("table1.csv", "table2.csv", "table3.csv", *(f"pareto_{a}.csv" for a in ACTUATORS)):
         pd.testing.assert_frame_equal(pd.read_csv(out / name), pd.read_csv(tmp_path / name))
     new = {s["problem"]: s["new"] for s in resumed["searches"]}

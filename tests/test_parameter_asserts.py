@@ -1,9 +1,12 @@
 """Parameter checks of the Modelica library (assert, as the MSL's Resistor, Limiter and StateSpace):
 a bad value fails at initialization with a message naming the parameter, in the FMUs of the
-embedded back end and in rumoca's simulator; the Table 1 bounds they check are orchestrator.physics.parameters'."""
+embedded back end and in rumoca's simulator. They check the physical ranges of
+orchestrator.physics.parameters (its Domain per parameter); Table 1's bounds are the optimizer's
+search box, and a value outside them initializes."""
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -15,7 +18,7 @@ from fmpy.fmi2 import FMU2Slave
 
 from orchestrator.library import frontend as modelica
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
-from orchestrator.physics.parameters import BOUND_SLACK, parameter_set, parameters
+from orchestrator.physics.parameters import parameter_set, parameters
 
 ACTUATORS = ("EHB", "EMB", "EWB")
 
@@ -52,25 +55,27 @@ def initialize(fmu: Path, values: dict[str, float], capsys) -> tuple[bool, str]:
 
 
 @pytest.mark.parametrize("actuator", ACTUATORS)
-def test_every_table1_parameter_out_of_bounds_fails_initialization_naming_it(actuator_fmus, actuator, capsys):
+def test_every_table1_parameter_outside_its_domain_fails_initialization_naming_it(actuator_fmus, actuator, capsys):
     for p in parameters(actuator).values():
         if not p.optimized:
             continue
-        for bad in (p.lower * (1 - 1e-6), p.upper * (1 + 1e-6)):
+        for bad in (p.domain.lower, -p.value) + ((p.domain.upper,) if math.isfinite(p.domain.upper) else ()):
             ok, logged = initialize(actuator_fmus[actuator], {p.name: bad}, capsys)
             assert not ok, f"{actuator}.{p.name} = {bad:g} initialized"
-            assert f"{actuator}: {p.name} (" in logged and "Table 1's bounds" in logged, logged
+            # The actuator's own check, or for alpha the Wedge element's, which comes first.
+            assert re.search(rf"\b{p.name}\b", logged), logged
 
 
 @pytest.mark.parametrize("actuator", ACTUATORS)
-def test_table1_sets_and_the_corners_of_the_box_initialize(actuator_fmus, actuator, capsys):
+def test_table1_sets_and_values_beyond_table1s_box_initialize(actuator_fmus, actuator, capsys):
     for name in ("initial", "paper_tf", "paper_nl"):
         assert initialize(actuator_fmus[actuator], parameter_set(actuator, name), capsys)[0], name
-    # The optimizer's log-scaled box reaches its corners up to rounding: the slack of check_values.
+    # Table 1's bounds are the optimizer's box, not the model's: a decade beyond either end is physical
+    # (the wedge angle stays inside (0, pi/2)).
     table = [p for p in parameters(actuator).values() if p.optimized]
-    for corner in ({p.name: p.lower * (1 - BOUND_SLACK / 2) for p in table},
-                   {p.name: p.upper * (1 + BOUND_SLACK / 2) for p in table}):
-        ok, logged = initialize(actuator_fmus[actuator], corner, capsys)
+    for beyond in ({p.name: p.lower / 10 for p in table},
+                   {p.name: min(p.upper * 10, (p.upper + p.domain.upper) / 2) for p in table}):
+        ok, logged = initialize(actuator_fmus[actuator], beyond, capsys)
         assert ok, logged
 
 
@@ -82,27 +87,26 @@ def test_a_non_physical_value_fails_initialization_naming_it(actuator_fmus, actu
     assert f"{actuator}: {name} (" in logged, logged
 
 
-def test_modelica_bounds_are_those_of_orchestrator_parameters():
-    """The asserted Table 1 bounds, read from the Modelica source, equal parameters.py's."""
-    check = re.compile(r"assert\((\w+) >= ([\d.e+-/]+)\*\(1 - boundSlack\) and \1 <= ([\d.e+-/]+)\*\(1 \+ boundSlack\)")
-    slack = re.compile(r"constant Real boundSlack = ([\d.e+-]+)")
+def test_modelica_checks_are_the_physical_domains_of_orchestrator_parameters():
+    """Every Table 1 parameter's assert, read from the Modelica source, is parameters.py's Domain."""
+    check = re.compile(r"assert\((\w+) > 0(?: and \1 < ([\d.e+-]+))?,")
     for actuator in ACTUATORS:
         text = modelica.class_file(f"BrakeByWire.Actuators.{actuator}").read_text()
-        asserted = {name: (eval(lo), eval(hi)) for name, lo, hi in check.findall(text)}  # literals and 6/266
-        expected = {p.name: (p.lower, p.upper) for p in parameters(actuator).values() if p.optimized}
-        assert asserted.keys() == expected.keys(), actuator
-        for name, (lo, hi) in expected.items():
-            assert asserted[name] == pytest.approx((lo, hi), rel=1e-15), f"{actuator}.{name}"
-        assert float(slack.search(text).group(1)) == BOUND_SLACK
+        asserted = {name: float(upper) if upper else math.inf for name, upper in check.findall(text)}
+        for p in parameters(actuator).values():
+            if p.optimized:
+                assert p.domain.lower == 0 and p.domain.lower_open and p.domain.upper_open, p.name
+                assert asserted.get(p.name) == p.domain.upper, f"{actuator}.{p.name}"
+        assert "Table 1's bounds [" not in text, actuator
 
 
 def test_rumoca_stops_a_bad_parameter_at_initialization(tmp_path):
     package = tmp_path / "BadParameter"
     package.mkdir()
     (package / "package.mo").write_text(
-        'package BadParameter\n  model EMBWithTooLargeInductance\n'
-        '    extends BrakeByWire.Examples.EMBVoltageSteps(emb(L_m = 0.1));\n  end EMBWithTooLargeInductance;\nend BadParameter;\n')
+        'package BadParameter\n  model EMBWithNegativeInductance\n'
+        '    extends BrakeByWire.Examples.EMBVoltageSteps(emb(L_m = -0.1));\n  end EMBWithNegativeInductance;\nend BadParameter;\n')
     session = rumoca.Session(roots=[str(modelica.MODELICA_ROOT), str(tmp_path)])
-    model = session.load(str(package / "package.mo"), model="BadParameter.EMBWithTooLargeInductance")
-    with pytest.raises(rumoca.SimulationError, match=r"EMB: L_m \(motor inductance\) must lie within Table 1's bounds"):
+    model = session.load(str(package / "package.mo"), model="BadParameter.EMBWithNegativeInductance")
+    with pytest.raises(rumoca.SimulationError, match=r"EMB: L_m \(motor inductance\) must be positive"):
         model.simulate((0.0, 0.01), config=rumoca.SimConfig(solver="bdf", dt=1e-3))

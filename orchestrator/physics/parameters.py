@@ -19,8 +19,7 @@ PARAMETER_SETS = ("initial", "paper_tf", "paper_nl")
 """Table 1's columns: initial values, TF-based optimized, nonlinear optimized."""
 
 BOUND_SLACK = 1e-9
-"""Relative slack on Table 1's bounds: a log-scaled search box reaches its corners only up to rounding.
-The Modelica actuators' parameter asserts use the same (``boundSlack``; a test holds them to it)."""
+"""Relative slack on Table 1's bounds: a log-scaled search box reaches its corners only up to rounding."""
 
 TABLE1 = "Table 1"
 AUTHOR_CODE = "docs/parameters.md: first author's public model"
@@ -222,10 +221,31 @@ def parameter_set(actuator: str, name: str = "initial") -> dict[str, float]:
     return values
 
 
-def check_values(actuator: str, values: dict[str, float]) -> dict[str, float]:
+class OutsideTable1Bounds(UserWarning):
+    """A physical value outside Table 1's bounds: outside the paper's search box, simulated anyway."""
+
+
+def table1_excursions(actuator: str, values: dict[str, float]) -> list[str]:
+    """What lies outside Table 1's bounds in ``values`` (physical, checked values), one message each."""
+    table = parameters(actuator)
+    return [_outside_bounds(actuator, table[name], float(value)) for name, value in values.items()
+            if name in table and table[name].optimized and not _inside_bounds(table[name], float(value))]
+
+
+def _inside_bounds(p: Parameter, value: float) -> bool:
+    return p.lower * (1 - BOUND_SLACK) <= value <= p.upper * (1 + BOUND_SLACK)
+
+
+def _outside_bounds(actuator: str, p: Parameter, value: float) -> str:
+    return f"{actuator}.{p.name} = {value:g} {p.unit} is outside Table 1's bounds [{p.lower:g}, {p.upper:g}] {p.unit}"
+
+
+def check_values(actuator: str, values: dict[str, float], *, box: bool = True) -> dict[str, float]:
     """Complete ``values`` with the defaults and check names, physical validity and Table 1's bounds.
 
-    Raises ValueError naming the offending parameter, its allowed range and unit.
+    ``box=False`` leaves Table 1's bounds (the optimizer's search box) unchecked: a user's simulation
+    may go beyond them (``table1_excursions`` names what does). Raises ValueError naming the offending
+    parameter, its allowed range and unit.
     """
     table = parameters(actuator)
     unknown = sorted(set(values) - set(table))
@@ -243,8 +263,7 @@ def check_values(actuator: str, values: dict[str, float]) -> dict[str, float]:
             raise ValueError(f"{actuator}.{name} = {value:g}{'' if p.unit == '1' else ' ' + p.unit} is not physical "
                              f"({p.description}); "
                              f"allowed: {p.domain.text(name, p.unit)}")
-        if p.optimized and not (p.lower * (1 - BOUND_SLACK) <= value <= p.upper * (1 + BOUND_SLACK)):
-            raise ValueError(f"{actuator}.{name} = {value:g} {p.unit} is outside Table 1's bounds "
-                             f"[{p.lower:g}, {p.upper:g}] {p.unit}")
+        if box and p.optimized and not _inside_bounds(p, value):
+            raise ValueError(_outside_bounds(actuator, p, value))
         full[name] = value
     return full

@@ -24,7 +24,8 @@ from orchestrator.studies.optimization.log import folder_lock
 from orchestrator.studies.optimization.multiobjective import MOResult, MOSettings
 from orchestrator.studies.optimization.parallel import backend_in_use
 from orchestrator.studies.outputs import check_output_directory
-from orchestrator.studies.optimization.search import Problem, SearchResult, SearchSettings, optimize
+from orchestrator.studies.optimization import search
+from orchestrator.studies.optimization.search import Problem, SearchResult, SearchSettings
 from orchestrator.studies.optimization.space import ParameterSpace
 from orchestrator.physics.parameters import check_values, parameter_set
 from orchestrator.studies.pareto import pareto_problem, seeded_sets
@@ -78,11 +79,11 @@ def optimize_actuator(actuator: str, log_dir: Path, budget: Budget = FULL, *, wo
         space = search_space(actuator)
         initial = {n: parameter_set(actuator, "initial")[n] for n in space.names}
         tf_problem = _problem(f"{actuator}/tf", space, objective("tf", actuator, tf_weights))
-        tf = optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
-                      backend=backend, progress=progress)
+        tf = search.optimize(tf_problem, log_dir / f"{actuator}_tf.jsonl", budget.tf, start=initial,
+                             backend=backend, progress=progress)
         nl_problem = _problem(f"{actuator}/nonlinear", space, objective("nonlinear", actuator, nonlinear_weights))
-        nonlinear = optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
-                             start=tf.params, backend=backend, progress=progress)
+        nonlinear = search.optimize(nl_problem, log_dir / f"{actuator}_nonlinear.jsonl", budget.nonlinear,
+                                    start=tf.params, backend=backend, progress=progress)
         ours = {"ours_tf": tf.params, "ours_nl": nonlinear.params}
         front = multiobjective.search(pareto_problem(actuator, space, nl_problem.objective),
                                       pareto_log(log_dir, actuator), budget.pareto,
@@ -98,10 +99,36 @@ def pareto_log(log_dir: Path, actuator: str) -> Path:
     return log_dir / f"{actuator}_pareto.jsonl"
 
 
-def run_optimizations(out_dir: Path | str = "results", *, quick: bool = False, workers: int = 2,
-                      scheduler: str | None = None, seed: int | None = None,
-                      actuators=ACTUATORS, progress: bool = True) -> dict:
-    """Everything `make optimize` does; returns a summary (also written to optimization/summary.json)."""
+def optimize(out_dir: Path | str = "results", *, quick: bool = False, workers: int = 2,
+             scheduler: str | None = None, seed: int | None = None,
+             actuators=ACTUATORS, progress: bool = True) -> dict:
+    """Everything `make optimize` does: both optimizations per actuator, the four-objective fronts,
+    Tables 1-3, the figures and ``report.md``.
+
+    Parameters
+    ----------
+    out_dir : Path or str
+        The results folder; the logs go to ``optimization/`` in it (``optimization_quick/`` with
+        ``quick``), and an interrupted run started again resumes from them.
+    quick : bool
+        Small budgets (what the tests run, about half a minute on two workers).
+    workers : int
+        Local worker processes (ignored with ``scheduler``).
+    scheduler : str, optional
+        A Dask scheduler's address (``tcp://host:port``) to send the evaluations to.
+    seed : int, optional
+        The searches' seed (default: the budget's).
+    actuators : tuple of str
+        Which of 'EHB', 'EMB', 'EWB' to optimize.
+    progress : bool
+        Progress bars on standard error.
+
+    Returns
+    -------
+    dict
+        The summary, also written to ``optimization/summary.json``: per actuator the sets found and
+        their costs, and the wall times [s] (``total_wall_s``).
+    """
     out_dir = Path(out_dir)
     check_output_directory(out_dir)
     for actuator in actuators:      # a damaged or foreign FMU is refused now, not after a search

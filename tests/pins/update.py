@@ -37,9 +37,9 @@ def closed_loop_table():
 
 def optimization_summary(out_dir: Path, workers: int = 2) -> dict:
     """What the pins hold from a quick run: searches' costs, step-energy ratios, Table 2's rows."""
-    from orchestrator.studies.optimize import run_optimizations
+    from orchestrator.studies.optimize import optimize
 
-    summary = run_optimizations(out_dir, quick=True, workers=workers, progress=False)
+    summary = optimize(out_dir, quick=True, workers=workers, progress=False)
     return {"searches": {s["problem"]: s["cost"] for s in summary["searches"]},
             "ratios": {r["actuator"]: {k: v for k, v in r.items() if k != "actuator"} for r in summary["ratios"]},
             "table2": [{k: r[k] for k in ("actuator", "parameter_set", "E_usage_J", "max_power_W",

@@ -1,10 +1,10 @@
 within BrakeByWire.Actuators;
 model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
-  parameter BrakeByWire.Units.Volume V_cyl(min=1.6e-5, max=1.28e-4) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
-  parameter BrakeByWire.Units.Area S_b(min=1e-7, max=4e-7) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
-  parameter BrakeByWire.Units.Area S_p(min=6.38e-4, max=1.02e-2) = 1.6e-3 "Piston area (Table 1 initial)";
-  parameter BrakeByWire.Units.Mass m_p(min=0.5, max=2) = 1.973 "Piston and pad mass (Table 1 initial)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 4.3e7 "Caliper stiffness (Table 1 initial)";
+  parameter BrakeByWire.Units.Volume V_cyl(min=0) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
+  parameter BrakeByWire.Units.Area S_b(min=0) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
+  parameter BrakeByWire.Units.Area S_p(min=0) = 1.6e-3 "Piston area (Table 1 initial)";
+  parameter BrakeByWire.Units.Mass m_p(min=0) = 1.973 "Piston and pad mass (Table 1 initial)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 4.3e7 "Caliper stiffness (Table 1 initial)";
   parameter BrakeByWire.Units.Area S_d(min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)";
   parameter BrakeByWire.Units.Pressure P_in(min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)";
   parameter BrakeByWire.Units.DimensionlessRatio C_d(min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)";
@@ -55,25 +55,17 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
   BrakeByWire.Units.Power P_source = supply.power "Power delivered by the supply";
   BrakeByWire.Units.Power P_loss = buildValve.lossPower + dumpValve.lossPower + padDamping.lossPower "Power dissipated by all dissipative elements";
   BrakeByWire.Units.Energy E_stored = fluid.energy + padMass.energy + caliper.energy "Energy held by all storage elements";
-protected
-  constant Real boundSlack = 1e-9
-    "Relative slack on Table 1's bounds, that of orchestrator.physics.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
-  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
-  // (with the relative slack boundSlack), the sign of the others.
-  assert(V_cyl >= 1.6e-5*(1 - boundSlack) and V_cyl <= 0.000128*(1 + boundSlack),
-    "EHB: V_cyl (cylinder fluid volume) must lie within Table 1's bounds [1.6e-5, 0.000128] m3");
-  assert(S_b >= 1e-7*(1 - boundSlack) and S_b <= 4e-7*(1 + boundSlack),
-    "EHB: S_b (build valve area when fully open) must lie within Table 1's bounds [1e-7, 4e-7] m2");
-  assert(S_p >= 0.000638*(1 - boundSlack) and S_p <= 0.0102*(1 + boundSlack),
-    "EHB: S_p (piston area) must lie within Table 1's bounds [0.000638, 0.0102] m2");
-  assert(m_p >= 0.5*(1 - boundSlack) and m_p <= 2*(1 + boundSlack),
-    "EHB: m_p (piston and pad mass) must lie within Table 1's bounds [0.5, 2] kg");
-  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
-    "EHB: K_cal (caliper stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
+  // Parameter checks, made once at initialization: the physical range of every parameter (Table 1's
+  // bounds are the optimizer's search box, not a limit of the model: orchestrator.physics.parameters).
+  assert(V_cyl > 0, "EHB: V_cyl (cylinder fluid volume) must be positive");
+  assert(S_b > 0, "EHB: S_b (build valve area when fully open) must be positive");
+  assert(S_p > 0, "EHB: S_p (piston area) must be positive");
+  assert(m_p > 0, "EHB: m_p (piston and pad mass) must be positive");
+  assert(K_cal > 0, "EHB: K_cal (caliper stiffness) must be positive");
   assert(S_d > 0, "EHB: S_d (dump valve area) must be positive");
   assert(P_in > 0, "EHB: P_in (supply pressure) must be positive");
-  assert(C_d > 0, "EHB: C_d (discharge coefficient) must be positive");
+  assert(C_d > 0 and C_d <= 1, "EHB: C_d (discharge coefficient) must lie within 0 < C_d <= 1");
   assert(rho > 0, "EHB: rho (fluid density) must be positive");
   assert(beta_hf > 0, "EHB: beta_hf (bulk modulus) must be positive");
   assert(b_p >= 0, "EHB: b_p (pad damping) must be zero or positive");

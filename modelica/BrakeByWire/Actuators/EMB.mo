@@ -1,13 +1,13 @@
 within BrakeByWire.Actuators;
 model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
-  parameter BrakeByWire.Units.Inductance L_m(min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
-  parameter BrakeByWire.Units.Resistance R_m(min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
-  parameter BrakeByWire.Units.MomentOfInertia J_m(min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
-  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
-  parameter BrakeByWire.Units.LeadPerAngle N_s(min=7.96e-5, max=1.3e-3) = 6.37e-4 "Screw lead per radian (Table 1 initial N_s; only N_s*N_p enters)";
-  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0.022556390977443608, max=0.06766917293233082) = 4.14e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; only N_s*N_p enters)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 3.35e7 "Caliper stiffness (Table 1 initial)";
-  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
+  parameter BrakeByWire.Units.Inductance L_m(min=0) = 5.6e-5 "Motor inductance (Table 1 initial)";
+  parameter BrakeByWire.Units.Resistance R_m(min=0) = 5e-2 "Motor resistance (Table 1 initial)";
+  parameter BrakeByWire.Units.MomentOfInertia J_m(min=0) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=0) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
+  parameter BrakeByWire.Units.LeadPerAngle N_s(min=0) = 6.37e-4 "Screw lead per radian (Table 1 initial N_s; only N_s*N_p enters)";
+  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0) = 4.14e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; only N_s*N_p enters)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 3.35e7 "Caliper stiffness (Table 1 initial)";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
   parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (first author's model)";
   parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
   parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
@@ -41,28 +41,17 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
   BrakeByWire.Units.Power P_source = drive.supply.power "Power delivered by all sources";
   BrakeByWire.Units.Power P_loss = drive.P_loss "Power dissipated by all dissipative elements";
   BrakeByWire.Units.Energy E_stored = drive.E_stored + caliper.energy "Energy held by all storage elements";
-protected
-  constant Real boundSlack = 1e-9
-    "Relative slack on Table 1's bounds, that of orchestrator.physics.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
-  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
-  // (with the relative slack boundSlack), the sign of the others.
-  assert(L_m >= 4.48e-5*(1 - boundSlack) and L_m <= 0.005*(1 + boundSlack),
-    "EMB: L_m (motor inductance) must lie within Table 1's bounds [4.48e-5, 0.005] H");
-  assert(R_m >= 0.025*(1 - boundSlack) and R_m <= 0.1*(1 + boundSlack),
-    "EMB: R_m (motor resistance) must lie within Table 1's bounds [0.025, 0.1] Ohm");
-  assert(J_m >= 6e-5*(1 - boundSlack) and J_m <= 0.00058*(1 + boundSlack),
-    "EMB: J_m (moment of inertia of motor, gears and screw) must lie within Table 1's bounds [6e-5, 0.00058] kg.m2");
-  assert(D_m >= 0.0002*(1 - boundSlack) and D_m <= 0.015*(1 + boundSlack),
-    "EMB: D_m (viscous friction of the drive train) must lie within Table 1's bounds [0.0002, 0.015] N.m.s/rad");
-  assert(N_s >= 7.96e-5*(1 - boundSlack) and N_s <= 0.0013*(1 + boundSlack),
-    "EMB: N_s (screw lead per radian) must lie within Table 1's bounds [7.96e-5, 0.0013] m/rad");
-  assert(N_p >= 6/266*(1 - boundSlack) and N_p <= 18/266*(1 + boundSlack),
-    "EMB: N_p (gear reduction) must lie within Table 1's bounds [6/266, 18/266]");
-  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
-    "EMB: K_cal (caliper stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
-  assert(K_t >= 0.05*(1 - boundSlack) and K_t <= 0.52*(1 + boundSlack),
-    "EMB: K_t (motor torque and back-EMF constant) must lie within Table 1's bounds [0.05, 0.52] N.m/A");
+  // Parameter checks, made once at initialization: the physical range of every parameter (Table 1's
+  // bounds are the optimizer's search box, not a limit of the model: orchestrator.physics.parameters).
+  assert(L_m > 0, "EMB: L_m (motor inductance) must be positive");
+  assert(R_m > 0, "EMB: R_m (motor resistance) must be positive");
+  assert(J_m > 0, "EMB: J_m (moment of inertia of motor, gears and screw) must be positive");
+  assert(D_m > 0, "EMB: D_m (viscous friction of the drive train) must be positive");
+  assert(N_s > 0, "EMB: N_s (screw lead per radian) must be positive");
+  assert(N_p > 0, "EMB: N_p (gear reduction) must be positive");
+  assert(K_cal > 0, "EMB: K_cal (caliper stiffness) must be positive");
+  assert(K_t > 0, "EMB: K_t (motor torque and back-EMF constant) must be positive");
   assert(x_0 >= 0, "EMB: x_0 (caliper clearance) must be zero or positive");
   assert(sigma_0 >= 0, "EMB: sigma_0 (bristle stiffness) must be zero (friction off) or positive");
   assert(sigma_1 >= 0, "EMB: sigma_1 (bristle damping) must be zero or positive");

@@ -1,15 +1,15 @@
 within BrakeByWire.Actuators;
 model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
-  parameter BrakeByWire.Units.Inductance L_m(min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
-  parameter BrakeByWire.Units.Resistance R_m(min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
-  parameter BrakeByWire.Units.MomentOfInertia J_m(min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
-  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
-  parameter BrakeByWire.Units.LeadPerAngle N_s(min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
-  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0.022556390977443608, max=0.06766917293233082) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
-  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
-  parameter BrakeByWire.Units.Angle alpha(min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
-  parameter BrakeByWire.Units.Mass m_w(min=0.1, max=0.5) = 0.3 "Wedge mass (Table 1 initial)";
+  parameter BrakeByWire.Units.Inductance L_m(min=0) = 5.6e-5 "Motor inductance (Table 1 initial)";
+  parameter BrakeByWire.Units.Resistance R_m(min=0) = 5e-2 "Motor resistance (Table 1 initial)";
+  parameter BrakeByWire.Units.MomentOfInertia J_m(min=0) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=0) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
+  parameter BrakeByWire.Units.LeadPerAngle N_s(min=0) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
+  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
+  parameter BrakeByWire.Units.Angle alpha(min=0, max=1.5707963267948966) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
+  parameter BrakeByWire.Units.Mass m_w(min=0) = 0.3 "Wedge mass (Table 1 initial)";
   parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)";
   parameter BrakeByWire.Units.DimensionlessRatio mu_cal(min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)";
   parameter BrakeByWire.Units.TranslationalSpringConstant K_ax(min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)";
@@ -64,32 +64,20 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
   BrakeByWire.Units.Power P_source = drive.supply.power + wedge.discPower "Power delivered by all sources (supply and disc friction)";
   BrakeByWire.Units.Power P_loss = drive.P_loss + shaftDamping.lossPower "Power dissipated by all dissipative elements";
   BrakeByWire.Units.Energy E_stored = drive.E_stored + shaftStiffness.energy + wedgeMass.energy + caliper.energy "Energy held by all storage elements";
-protected
-  constant Real boundSlack = 1e-9
-    "Relative slack on Table 1's bounds, that of orchestrator.physics.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
-  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
-  // (with the relative slack boundSlack), the sign of the others.
-  assert(L_m >= 4.48e-5*(1 - boundSlack) and L_m <= 0.005*(1 + boundSlack),
-    "EWB: L_m (motor inductance) must lie within Table 1's bounds [4.48e-5, 0.005] H");
-  assert(R_m >= 0.025*(1 - boundSlack) and R_m <= 0.1*(1 + boundSlack),
-    "EWB: R_m (motor resistance) must lie within Table 1's bounds [0.025, 0.1] Ohm");
-  assert(J_m >= 6e-5*(1 - boundSlack) and J_m <= 0.00058*(1 + boundSlack),
-    "EWB: J_m (moment of inertia of motor, gears and screw) must lie within Table 1's bounds [6e-5, 0.00058] kg.m2");
-  assert(D_m >= 0.0002*(1 - boundSlack) and D_m <= 0.015*(1 + boundSlack),
-    "EWB: D_m (viscous friction of the drive train) must lie within Table 1's bounds [0.0002, 0.015] N.m.s/rad");
-  assert(N_s >= 7.96e-5*(1 - boundSlack) and N_s <= 0.000796*(1 + boundSlack),
-    "EWB: N_s (screw lead per radian) must lie within Table 1's bounds [7.96e-5, 0.000796] m/rad");
-  assert(N_p >= 6/266*(1 - boundSlack) and N_p <= 18/266*(1 + boundSlack),
-    "EWB: N_p (gear reduction) must lie within Table 1's bounds [6/266, 18/266]");
-  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
-    "EWB: K_cal (caliper and wedge-to-disc stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
-  assert(K_t >= 0.05*(1 - boundSlack) and K_t <= 0.52*(1 + boundSlack),
-    "EWB: K_t (motor torque and back-EMF constant) must lie within Table 1's bounds [0.05, 0.52] N.m/A");
-  assert(alpha >= 0.17453292519943295*(1 - boundSlack) and alpha <= 0.4276056667386107*(1 + boundSlack),
-    "EWB: alpha (wedge angle) must lie within Table 1's bounds [10, 24.5] deg");
-  assert(m_w >= 0.1*(1 - boundSlack) and m_w <= 0.5*(1 + boundSlack),
-    "EWB: m_w (wedge mass) must lie within Table 1's bounds [0.1, 0.5] kg");
+  // Parameter checks, made once at initialization: the physical range of every parameter (Table 1's
+  // bounds are the optimizer's search box, not a limit of the model: orchestrator.physics.parameters).
+  assert(L_m > 0, "EWB: L_m (motor inductance) must be positive");
+  assert(R_m > 0, "EWB: R_m (motor resistance) must be positive");
+  assert(J_m > 0, "EWB: J_m (moment of inertia of motor, gears and screw) must be positive");
+  assert(D_m > 0, "EWB: D_m (viscous friction of the drive train) must be positive");
+  assert(N_s > 0, "EWB: N_s (screw lead per radian) must be positive");
+  assert(N_p > 0, "EWB: N_p (gear reduction) must be positive");
+  assert(K_cal > 0, "EWB: K_cal (caliper and wedge-to-disc stiffness) must be positive");
+  assert(K_t > 0, "EWB: K_t (motor torque and back-EMF constant) must be positive");
+  assert(alpha > 0 and alpha < 1.5707963267948966,
+    "EWB: alpha (wedge angle) must lie within 0 < alpha < pi/2 rad");
+  assert(m_w > 0, "EWB: m_w (wedge mass) must be positive");
   assert(x_0 >= 0, "EWB: x_0 (pad clearance) must be zero or positive");
   assert(mu_cal >= 0, "EWB: mu_cal (pad friction coefficient) must be zero or positive");
   assert(K_ax > 0, "EWB: K_ax (shaft axial stiffness) must be positive");

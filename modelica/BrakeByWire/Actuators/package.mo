@@ -2,8 +2,10 @@ within BrakeByWire;
 package Actuators "The three brake-by-wire actuators as bond graphs (the topology of Eqs 1-10)"
   annotation (Documentation(info="<html>
 <p>Each actuator is a complete model that compiles to an FMU on its own. Inputs, outputs and
-parameters are at the top level, named in the paper's notation; defaults are Table 1's initial set and
-Table 1's bounds are the min/max attributes.</p>
+parameters are at the top level, named in the paper's notation; defaults are Table 1's initial set. The
+min/max attributes and the initialization checks are the physical ranges; Table 1's bounds are the
+optimizer's search box (<a href=\"modelica://BrakeByWire.UsersGuide.Parameters\">UsersGuide.Parameters</a>),
+and a value outside them is simulated.</p>
 <ul>
 <li><a href=\"modelica://BrakeByWire.Actuators.EHB\">EHB</a>: inputs u_b, u_d; outputs F_cl, P_usage, E_usage, P_cyl.</li>
 <li><a href=\"modelica://BrakeByWire.Actuators.EMB\">EMB</a> and <a href=\"modelica://BrakeByWire.Actuators.EWB\">EWB</a>:

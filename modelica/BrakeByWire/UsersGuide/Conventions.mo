@@ -21,9 +21,9 @@ velocity [m/s] or volume flow [m3/s]. The domain belongs to the element, not to 
 <li>SI units throughout, declared with the types of <a href=\"modelica://BrakeByWire.Units\">Units</a>; angles in rad
 (displayed in deg).</li>
 <li>Every actuator parameter is checked when the model initializes (an <code>assert</code>, as in the MSL):
-a parameter that Table 1 optimizes must lie inside Table 1's bounds (up to a relative 1e-9), the other physical
-quantities must be positive (or not negative, for clearances, damping and friction); the wedge angle lies in
-(0, pi/2). A violated check stops the simulation with a message naming the parameter.</li>
+physical quantities must be positive (or not negative, for clearances, damping and friction), the wedge angle
+lies in (0, pi/2) and the discharge coefficient in (0, 1]. Table 1's bounds are the paper's search box, not a
+limit of the model: a value outside them is simulated (the Python <code>simulate</code> warns, naming the bound). A violated check stops the simulation with a message naming the parameter.</li>
 <li>The generic elements of <code>BondGraph.Elements</code> are domain-neutral and carry no unit; the actuators bind them
 to parameters with units.</li>
 </ul>

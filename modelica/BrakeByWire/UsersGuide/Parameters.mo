@@ -2,8 +2,9 @@ within BrakeByWire.UsersGuide;
 class Parameters "Parameters: values and where they come from"
   extends BrakeByWire.Icons.Information;
   annotation (Documentation(info="<html>
-<p>Every parameter's description ends with its origin. Defaults are Table 1's initial set and the bounds
-(<code>min</code>, <code>max</code> and the initialization checks) Table 1's bounds. The constants Table 1 does not give:</p>
+<p>Every parameter's description ends with its origin. Defaults are Table 1's initial set; <code>min</code>,
+<code>max</code> and the initialization checks are the physical ranges. Table 1's bounds, the optimizer's search box, are in
+the repository's orchestrator/physics/parameters.py and on each FMU's documentation page. The constants Table 1 does not give:</p>
 <table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
 <tr><th>symbol</th><th>value</th><th>unit</th><th>origin</th><th>confidence</th></tr>
 <tr><td>x_0 (EMB)</td><td>0.15e-3</td><td>m</td><td>first author's public model</td><td>high</td></tr>
