@@ -237,7 +237,8 @@ def _inside_bounds(p: Parameter, value: float) -> bool:
 
 
 def _outside_bounds(actuator: str, p: Parameter, value: float) -> str:
-    return f"{actuator}.{p.name} = {value:g} {p.unit} is outside Table 1's bounds [{p.lower:g}, {p.upper:g}] {p.unit}"
+    unit = "" if p.unit == "1" else f" {p.unit}"
+    return f"{actuator}.{p.name} = {value:g}{unit} is outside Table 1's bounds [{p.lower:g}, {p.upper:g}]{unit}"
 
 
 def check_values(actuator: str, values: dict[str, float], *, box: bool = True) -> dict[str, float]:

@@ -1,18 +1,18 @@
 within BrakeByWire.Actuators;
 model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
-  parameter BrakeByWire.Units.Volume V_cyl(min=0) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)";
-  parameter BrakeByWire.Units.Area S_b(min=0) = 4.0e-7 "Build valve area when fully open (Table 1 initial)";
-  parameter BrakeByWire.Units.Area S_p(min=0) = 1.6e-3 "Piston area (Table 1 initial)";
-  parameter BrakeByWire.Units.Mass m_p(min=0) = 1.973 "Piston and pad mass (Table 1 initial)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 4.3e7 "Caliper stiffness (Table 1 initial)";
-  parameter BrakeByWire.Units.Area S_d(min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)";
-  parameter BrakeByWire.Units.Pressure P_in(min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)";
-  parameter BrakeByWire.Units.DimensionlessRatio C_d(min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)";
-  parameter BrakeByWire.Units.Density rho(min=0) = 850 "Brake fluid density (estimate: hydraulic oil default)";
-  parameter BrakeByWire.Units.BulkModulus beta_hf(min=0) = 1.4e9 "Bulk modulus of the brake fluid (estimate)";
-  parameter BrakeByWire.Units.TranslationalDampingConstant b_p(min=0) = 2e3 "Pad damping (estimate: damping ratio about 0.1 on K_cal)";
-  parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (estimate: as the EMB)";
-  parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)";
+  parameter BrakeByWire.Units.Volume V_cyl(min=0) = 1.6e-5 "Cylinder fluid volume (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Area S_b(min=0) = 4.0e-7 "Build valve area when fully open (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Area S_p(min=0) = 1.6e-3 "Piston area (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Mass m_p(min=0) = 1.973 "Piston and pad mass (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 4.3e7 "Caliper stiffness (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Area S_d(min=0) = 4e-7 "Dump valve area when fully open (estimate: same as S_b)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Pressure P_in(min=0) = 10e6 "Supply pressure (estimate, physical range 8-16 MPa)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.DimensionlessRatio C_d(min=0) = 0.62 "Valve discharge coefficient (estimate: sharp-edged orifice)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Density rho(min=0) = 850 "Brake fluid density (estimate: hydraulic oil default)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.BulkModulus beta_hf(min=0) = 1.4e9 "Bulk modulus of the brake fluid (estimate)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.TranslationalDampingConstant b_p(min=0) = 2e3 "Pad damping (estimate: damping ratio about 0.1 on K_cal)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (estimate: as the EMB)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)" annotation (Dialog(tab="Numerics", group="Regularization"));
 
   BrakeByWire.Interfaces.RealInput u_b(unit="1", min=0, max=1) "Build valve duty ratio (0 closed .. 1 open)"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));

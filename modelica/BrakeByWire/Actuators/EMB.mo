@@ -1,22 +1,22 @@
 within BrakeByWire.Actuators;
 model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
-  parameter BrakeByWire.Units.Inductance L_m(min=0) = 5.6e-5 "Motor inductance (Table 1 initial)";
-  parameter BrakeByWire.Units.Resistance R_m(min=0) = 5e-2 "Motor resistance (Table 1 initial)";
-  parameter BrakeByWire.Units.MomentOfInertia J_m(min=0) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
-  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=0) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
-  parameter BrakeByWire.Units.LeadPerAngle N_s(min=0) = 6.37e-4 "Screw lead per radian (Table 1 initial N_s; only N_s*N_p enters)";
-  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0) = 4.14e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; only N_s*N_p enters)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 3.35e7 "Caliper stiffness (Table 1 initial)";
-  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
-  parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (first author's model)";
-  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
-  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
-  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)";
-  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "LuGre Stribeck speed (estimate)";
-  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)";
-  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)";
-  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)";
-  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)";
+  parameter BrakeByWire.Units.Inductance L_m(min=0) = 5.6e-5 "Motor inductance (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Resistance R_m(min=0) = 5e-2 "Motor resistance (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.MomentOfInertia J_m(min=0) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=0) = 9e-3 "Viscous friction of the drive train (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.LeadPerAngle N_s(min=0) = 6.37e-4 "Screw lead per radian (Table 1 initial N_s; only N_s*N_p enters)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0) = 4.14e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; only N_s*N_p enters)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 3.35e7 "Caliper stiffness (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0.15e-3 "Caliper clearance (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "LuGre Stribeck speed (estimate)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));

@@ -1,15 +1,15 @@
 within BrakeByWire.Vehicle.BaseClasses;
 partial model QuarterCarParameters "Parameters of the quarter car and its tyre, with their checks"
-  parameter BrakeByWire.Units.Mass M(min=0) = 400 "Quarter-car mass (first author's model)";
-  parameter BrakeByWire.Units.MomentOfInertia J_y(min=0) = 1.17 "Wheel inertia (first author's model)";
-  parameter BrakeByWire.Units.Length R_eff(min=0) = 0.3 "Wheel effective radius (first author's model)";
-  parameter BrakeByWire.Units.RotationalDampingConstant b_w(min=0) = 0.01 "Wheel bearing damping (first author's model)";
-  parameter BrakeByWire.Units.Acceleration g_n = 9.81 "Gravitational acceleration";
-  parameter BrakeByWire.Units.Velocity v_start(min=0) = 27.777777777777779 "Initial vehicle speed, 100 km/h (wheel rolling without slip)";
-  parameter BrakeByWire.Units.DimensionlessRatio c1 = 1.2801 "Burckhardt c1 (dry asphalt, Roads.dryAsphalt)";
-  parameter BrakeByWire.Units.DimensionlessRatio c2 = 23.99 "Burckhardt c2 (dry asphalt, Roads.dryAsphalt)";
-  parameter BrakeByWire.Units.DimensionlessRatio c3(min=0) = 0.52 "Burckhardt c3 (dry asphalt, Roads.dryAsphalt)";
-  parameter BrakeByWire.Units.Velocity v_min(min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)";
+  parameter BrakeByWire.Units.Mass M(min=0) = 400 "Quarter-car mass (first author's model)" annotation (Dialog(tab="Vehicle", group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.MomentOfInertia J_y(min=0) = 1.17 "Wheel inertia (first author's model)" annotation (Dialog(tab="Vehicle", group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Length R_eff(min=0) = 0.3 "Wheel effective radius (first author's model)" annotation (Dialog(tab="Vehicle", group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant b_w(min=0) = 0.01 "Wheel bearing damping (first author's model)" annotation (Dialog(tab="Vehicle", group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Acceleration g_n = 9.81 "Gravitational acceleration" annotation (Dialog(tab="Vehicle", group="Other"));
+  parameter BrakeByWire.Units.Velocity v_start(min=0) = 27.777777777777779 "Initial vehicle speed, 100 km/h (wheel rolling without slip)" annotation (Dialog(tab="Vehicle", group="Other"));
+  parameter BrakeByWire.Units.DimensionlessRatio c1 = 1.2801 "Burckhardt c1 (dry asphalt, Roads.dryAsphalt)" annotation (Dialog(tab="Vehicle", group="Road (Burckhardt, dry asphalt)"));
+  parameter BrakeByWire.Units.DimensionlessRatio c2 = 23.99 "Burckhardt c2 (dry asphalt, Roads.dryAsphalt)" annotation (Dialog(tab="Vehicle", group="Road (Burckhardt, dry asphalt)"));
+  parameter BrakeByWire.Units.DimensionlessRatio c3(min=0) = 0.52 "Burckhardt c3 (dry asphalt, Roads.dryAsphalt)" annotation (Dialog(tab="Vehicle", group="Road (Burckhardt, dry asphalt)"));
+  parameter BrakeByWire.Units.Velocity v_min(min=0) = 0.1 "Speed below which the slip definition is regularized (numerical choice)" annotation (Dialog(tab="Numerics", group="Regularization"));
 equation
   assert(M > 0, "Vehicle: M (quarter-car mass) must be positive");
   assert(J_y > 0, "Vehicle: J_y (wheel inertia) must be positive");
