@@ -47,10 +47,12 @@ class Transform:
     origin: Point = (0.0, 0.0)
 
     @classmethod
-    def of(cls, placement: Record | None) -> "Transform | None":
+    def of(cls, placement: Record | None, icon: bool = False) -> "Transform | None":
+        """The diagram's transformation, or with ``icon`` the icon's (iconTransformation where given)."""
         if placement is None or placement.get("transformation") is None:
             return None
-        t = placement.get("transformation")
+        t = placement.get("iconTransformation") if icon and placement.get("iconTransformation") is not None \
+            else placement.get("transformation")
         (x1, y1), (x2, y2) = t.get("extent")
         origin = t.get("origin", [0, 0])
         return cls(((float(x1), float(y1)), (float(x2), float(y2))), float(t.get("rotation", 0)),
@@ -88,9 +90,9 @@ def _bounding(points: Iterable[Point]) -> tuple[float, float, float, float]:
     return min(xs), min(ys), max(xs), max(ys)
 
 
-def _center(placement: Record) -> Point:
-    """Where a placed connector sits: the center of its transformation."""
-    return Transform.of(placement).apply((0.0, 0.0))
+def _center(placement: Record, icon: bool = False) -> Point:
+    """Where a placed connector sits: the center of its transformation (``icon``: as the icon shows it)."""
+    return Transform.of(placement, icon).apply((0.0, 0.0))
 
 
 def connector_position(class_name: str, reference: str) -> Point:
@@ -110,7 +112,7 @@ def connector_position(class_name: str, reference: str) -> Point:
     inner = connectors(component.type_name).get(path[1])
     if inner is None:
         raise KeyError(f"{class_name}: {component.type_name} has no placed connector {path[1]}")
-    return Transform.of(component.placement).apply(_center(inner))
+    return Transform.of(component.placement).apply(_center(inner, icon=True))
 
 
 def _all_components(class_name: str) -> list[Component]:
@@ -196,7 +198,8 @@ class _Canvas:
 
     def text(self, corners: list[Point], string: str, color: str) -> None:
         """A Text in the box of its four transformed corners (x1,y1), (x2,y1), (x2,y2), (x1,y2): turned with
-        the component, but never upside down (as the Modelica tools keep text readable)."""
+        the component, but never upside down (as the Modelica tools keep text readable): a component
+        turned by 90 deg reads bottom to top, one turned by -90 deg too (not top to bottom)."""
         xmin, ymin, xmax, ymax = _bounding(corners)
         if not string:
             return
@@ -204,7 +207,7 @@ class _Canvas:
         self._xy((xmax, ymax))
         width, height = math.dist(corners[0], corners[1]), math.dist(corners[1], corners[2])
         angle = math.degrees(math.atan2(corners[1][1] - corners[0][1], corners[1][0] - corners[0][0]))
-        angle = (angle + 90) % 180 - 90          # readable: within [-90, 90)
+        angle = -((90 - angle) % 180 - 90)       # readable: within (-90, 90]
         size = max(min(0.8 * height, 1.6 * width / max(len(string), 1)), 0.5)
         cx, cy = (xmin + xmax) / 2, -(ymin + ymax) / 2
         turn = f' transform="rotate({-angle:.1f} {cx:.3f} {cy:.3f})"' if abs(angle) > 1e-6 else ""
@@ -222,6 +225,20 @@ class _Canvas:
                 + "\n".join(self.elements) + "\n</svg>\n")
 
 
+DISPLAY_UNITS = {"BrakeByWire.Units.Angle": (180 / math.pi, " deg")}
+"""Types whose displayUnit differs from their unit (BrakeByWire.Units): factor from the unit, suffix."""
+
+
+def _shown(value: str, type_name: str | None) -> str:
+    """A value as a tool's icon shows it: a number with 6 significant digits, in its display unit."""
+    try:
+        number = float(value)
+    except ValueError:
+        return value                            # an expression or a parameter's name, as written
+    factor, suffix = DISPLAY_UNITS.get(type_name, (1.0, ""))
+    return f"{number * factor:.6g}{suffix}"
+
+
 def _substitute(text: str, name: str, component: Component | None, class_name: str) -> str:
     """%name and %parameter of a Text, as a tool shows them: the instance name, the modifier or default."""
     def value(match: re.Match) -> str:
@@ -233,7 +250,7 @@ def _substitute(text: str, name: str, component: Component | None, class_name: s
         for source in reversed(class_chain(class_name)):
             for declared in source.components:
                 if declared.name == key and declared.binding is not None:
-                    return declared.binding
+                    return _shown(declared.binding, declared.type_name)
         return key
     return re.sub(r"%(\w+)", value, text)
 
@@ -278,7 +295,7 @@ def draw_icon(canvas: _Canvas, class_name: str, transform: Chain | Transform, na
     if not with_connectors:
         return
     for connector_name, placement in connectors(class_name).items():
-        inner = Transform.of(placement)
+        inner = Transform.of(placement, icon=True)
         if inner is None:
             continue
         connector_class = next(c.type_name for c in _all_components(class_name) if c.name == connector_name)
@@ -300,7 +317,14 @@ def diagram_svg(class_name: str) -> str:
         draw_graphics(canvas, source.diagram, IDENTITY, class_name.rpartition(".")[2], None, class_name)
     for component in diagram_objects(class_name):
         transform = Transform.of(component.placement)
-        if transform is not None:
+        if transform is None:
+            continue
+        own_layer = [g for source in class_chain(component.type_name) for g in source.diagram]
+        if is_connector(component) and own_layer:
+            # A class's own connector shows its Diagram layer in the class's diagram (the MSL's are half
+            # the icon's size and carry %name), its Icon layer elsewhere.
+            draw_graphics(canvas, own_layer, Chain((transform,)), component.name, component, component.type_name)
+        else:
             draw_icon(canvas, component.type_name, Chain((transform,)), component.name, component,
                       with_connectors=not is_connector(component))
     for source in class_chain(class_name):

@@ -15,9 +15,9 @@ model EHB "Electro-hydraulic brake with build and dump valves (Eqs 1-4)"
   parameter BrakeByWire.Units.Pressure dp_smooth(min=0) = 1e3 "Pressure drop below which the orifice law turns linear (numerical choice)" annotation (Dialog(tab="Numerics", group="Regularization"));
 
   BrakeByWire.Interfaces.RealInput u_b(unit="1", min=0, max=1) "Build valve duty ratio (0 closed .. 1 open)"
-    annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+    annotation (Placement(transformation(extent={{-130,50},{-110,70}}), iconTransformation(extent={{-140,40},{-100,80}})));
   BrakeByWire.Interfaces.RealInput u_d(unit="1", min=0, max=1) "Dump valve duty ratio (0 closed .. 1 open)"
-    annotation (Placement(transformation(extent={{-140,-40},{-100,0}})));
+    annotation (Placement(transformation(extent={{-130,-30},{-110,-10}}), iconTransformation(extent={{-140,-40},{-100,0}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp force K_cal max(x_cal - x_0, 0)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Valve losses, Eqs 25a + 25b"

@@ -19,7 +19,7 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
   parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
-    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp force"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"

@@ -4,7 +4,7 @@ model OneWheel "One-wheel vehicle: wheel inertia, quarter-car mass, Burckhardt t
   extends BrakeByWire.Vehicle.BaseClasses.BrakeParameters;
 
   BrakeByWire.Interfaces.RealInput F_cl(unit="N") "Clamp force from the actuator"
-    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealOutput v(unit="m/s") "Vehicle speed"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   BrakeByWire.Interfaces.RealOutput omega(unit="rad/s") "Wheel speed"
