@@ -49,3 +49,32 @@ def test_a_classs_own_connectors_are_drawn_small_and_labelled_in_its_diagram():
     assert ymax - ymin == 20.0
     icon_box = diagrams.Transform.of(v_in.placement, icon=True).box()
     assert icon_box[3] - icon_box[1] == 40.0
+
+
+def crossings(class_name: str) -> list[tuple[str, str]]:
+    """Pairs of connections whose Lines cross (a segment of one passes through the inside of a segment
+    of the other); wires leaving the same connector branch, they do not cross."""
+    from orchestrator.library.annotations import class_chain
+
+    wires = [(c, [tuple(map(float, p)) for p in c.line.get("points")])
+             for source in class_chain(class_name) for c in source.connections if c.line is not None]
+
+    def inside(a: float, lo: float, hi: float) -> bool:
+        return min(lo, hi) < a < max(lo, hi)
+
+    found = []
+    for i, (first, p) in enumerate(wires):
+        for second, q in wires[i + 1:]:
+            if {first.a, first.b} & {second.a, second.b}:
+                continue
+            for (x1, y1), (x2, y2) in zip(p, p[1:]):
+                for (u1, v1), (u2, v2) in zip(q, q[1:]):
+                    if (x1 == x2 and v1 == v2 and inside(x1, u1, u2) and inside(v1, y1, y2)) or \
+                       (y1 == y2 and u1 == u2 and inside(u1, x1, x2) and inside(y1, v1, v2)):
+                        found.append((f"connect({first.a}, {first.b})", f"connect({second.a}, {second.b})"))
+    return found
+
+
+def test_no_wire_crosses_another_in_the_actuators():
+    for actuator in ("EHB", "EMB", "EWB"):
+        assert not crossings(f"BrakeByWire.Actuators.{actuator}"), actuator

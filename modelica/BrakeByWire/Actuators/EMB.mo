@@ -21,15 +21,15 @@ model EMB "Electro-mechanical brake (Eqs 8a-8d with LuGre friction, Eq 10)"
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
     annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp force"
-    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+    annotation (Placement(transformation(extent={{100,25},{120,45}}), iconTransformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
-    annotation (Placement(transformation(extent={{100,20},{120,40}})));
+    annotation (Placement(transformation(extent={{100,-30},{120,-10}}), iconTransformation(extent={{100,20},{120,40}})));
   BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Electrical energy drawn, the integral of P_usage"
-    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    annotation (Placement(transformation(extent={{100,-60},{120,-40}}), iconTransformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
-    annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
+    annotation (Placement(transformation(extent={{100,80},{120,100}}), iconTransformation(extent={{100,-40},{120,-20}})));
   BrakeByWire.Interfaces.RealOutput omega_m(unit="rad/s") "Motor speed (measured)"
-    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+    annotation (Placement(transformation(extent={{100,55},{120,75}}), iconTransformation(extent={{100,-70},{120,-50}})));
 
   BrakeByWire.Actuators.Components.MotorDrive drive(L_m=L_m, R_m=R_m, J_m=J_m, D_m=D_m, N=N_s*N_p, K_t=K_t,
     sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2, omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s)
@@ -63,10 +63,10 @@ equation
   assert(tau_s >= 0, "EMB: tau_s (static friction torque) must be zero or positive");
   connect(V_in, drive.V_in) annotation (Line(points={{-120,0},{-64,0}}, color={0,0,127}));
   connect(drive.port_b, caliper.port) annotation (Line(points={{-20,0},{0,0}}, color={0,0,0}));
-  connect(caliper.F, F_cl) annotation (Line(points={{10,11},{10,60},{110,60}}, color={0,0,127}));
-  connect(caliper.F, drive.F_n) annotation (Line(points={{10,11},{10,30},{30,30},{30,-40},{-40,-40},{-40,-24}}, color={0,0,127}));
-  connect(drive.I_m, I_m) annotation (Line(points={{-46.2,22},{-46.2,45},{50,45},{50,-30},{110,-30}}, color={0,0,127}));
-  connect(drive.omega_m, omega_m) annotation (Line(points={{-32.8,22},{-32.8,38},{60,38},{60,-60},{110,-60}}, color={0,0,127}));
+  connect(caliper.F, F_cl) annotation (Line(points={{10,11},{10,35},{110,35}}, color={0,0,127}));
+  connect(caliper.F, drive.F_n) annotation (Line(points={{10,11},{10,35},{30,35},{30,-40},{-40,-40},{-40,-24}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-46.2,22},{-46.2,90},{110,90}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-32.8,22},{-32.8,65},{110,65}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (

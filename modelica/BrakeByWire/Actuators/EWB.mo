@@ -26,15 +26,15 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
     annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp (normal) force K_cal X_w tan(alpha)"
-    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+    annotation (Placement(transformation(extent={{100,35},{120,55}}), iconTransformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
-    annotation (Placement(transformation(extent={{100,20},{120,40}})));
+    annotation (Placement(transformation(extent={{100,-30},{120,-10}}), iconTransformation(extent={{100,20},{120,40}})));
   BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Electrical energy drawn, the integral of P_usage"
-    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    annotation (Placement(transformation(extent={{100,-60},{120,-40}}), iconTransformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
-    annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
+    annotation (Placement(transformation(extent={{100,80},{120,100}}), iconTransformation(extent={{100,-40},{120,-20}})));
   BrakeByWire.Interfaces.RealOutput omega_m(unit="rad/s") "Motor speed (measured)"
-    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+    annotation (Placement(transformation(extent={{100,58},{120,78}}), iconTransformation(extent={{100,-70},{120,-50}})));
 
   BrakeByWire.Actuators.Components.MotorDrive drive(L_m=L_m, R_m=R_m, J_m=J_m, D_m=D_m, N=N_s*N_p, K_t=K_t,
     sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2, omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s)
@@ -100,10 +100,10 @@ equation
   connect(wedgeTravel.portsOut[1], wedgeMass.port) annotation (Line(points={{24,0},{24,30}}, color={0,0,0}));
   connect(wedgeTravel.portsOut[2], wedge.port_a) annotation (Line(points={{24,0},{35,0}}, color={0,0,0}));
   connect(wedge.port_b, caliper.port) annotation (Line(points={{55,0},{65,0}}, color={0,0,0}));
-  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,60},{110,60}}, color={0,0,127}));
+  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,45},{110,45}}, color={0,0,127}));
   connect(caliper.F, drive.F_n) annotation (Line(points={{75,11},{75,20},{90,20},{90,-90},{-70,-90},{-70,-24}}, color={0,0,127}));
-  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,68},{94,68},{94,-30},{110,-30}}, color={0,0,127}));
-  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,62},{97,62},{97,-60},{110,-60}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,90},{110,90}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,68},{110,68}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (

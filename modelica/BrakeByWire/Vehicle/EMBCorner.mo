@@ -7,7 +7,7 @@ model EMBCorner "EMB braking the one-wheel vehicle: its clamp force presses both
   BrakeByWire.Units.Power P_lossCorner = P_loss + brake.lossPower + car.P_loss "Power dissipated by all dissipative elements of actuator and vehicle";
   BrakeByWire.Units.Energy E_storedCorner = E_stored + car.E_kinetic "Energy held by the actuator's storage elements and the vehicle's motion";
 equation
-  connect(F_cl, brake.F_cl) annotation (Line(points={{110,60},{120,60},{120,-130},{-20,-130},{-20,-160},{10,-160}}, color={0,0,127}));
+  connect(F_cl, brake.F_cl) annotation (Line(points={{110,35},{120,35},{120,-130},{-20,-130},{-20,-160},{10,-160}}, color={0,0,127}));
   connect(brake.port, car.hub) annotation (Line(points={{0,-150},{0,-180},{30,-180},{30,-160},{40,-160}}, color={0,0,0}));
   annotation (Documentation(info="<html>
 <p>The <a href=\"modelica://BrakeByWire.Actuators.EMB\">EMB</a> with the one-wheel vehicle
