@@ -101,8 +101,9 @@ SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
 
-# The documentation site (mkdocs.yml, docs/) into build/site; --strict: a warning fails the build.
-docs: $(STAMP)
+# The documentation site (mkdocs.yml, docs/) into build/site; --strict: a warning fails the build. Its worked
+# examples run while it builds (tools/docs_site.py), on the FMUs.
+docs: fmus
 	$(VENV)/bin/mkdocs build --strict --site-dir build/site
 
 clean:

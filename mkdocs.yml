@@ -6,6 +6,8 @@ docs_dir: docs
 theme:
   name: readthedocs
   navigation_depth: 3
+extra_css:
+  - stylesheets/extra.css
 hooks:
   - tools/docs_site.py
 plugins:
