@@ -16,9 +16,10 @@ model MotorDrive "DC motor and drive train with LuGre friction and screw, as a b
   parameter BrakeByWire.Units.Torque tau_s "Static friction torque at no load";
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
-    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealInput F_n(unit="N") "Clamp force that loads the gear train (Eq 10d)"
-    annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={0,-120}),
+      iconTransformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
   BrakeByWire.Interfaces.PowerPort port_b "Screw output: linear motion (flow = N*omega_m out of the drive)"
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
 
