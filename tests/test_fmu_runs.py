@@ -95,9 +95,12 @@ def test_model_description_is_complete(actuator_fmus, actuator):
         assert variable.get("causality") == "parameter" and variable.get("variability") == "fixed", name
         assert variable.get("description"), name
         assert float(real.get("start")) == pytest.approx(spec.value), name
-        if spec.optimized:
-            assert float(real.get("min")) == pytest.approx(spec.lower), name
-            assert float(real.get("max")) == pytest.approx(spec.upper), name
+        if spec.optimized:      # min/max: the physical domain; Table 1's bounds are the optimizer's box
+            assert float(real.get("min")) == spec.domain.lower, name
+            if math.isinf(spec.domain.upper):
+                assert real.get("max") is None, name
+            else:
+                assert float(real.get("max")) == pytest.approx(spec.domain.upper), name
 
 
 def test_default_experiment_comes_from_the_annotation(test_fmus):
