@@ -1,40 +1,40 @@
 within BrakeByWire.Actuators;
 model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
-  parameter BrakeByWire.Units.Inductance L_m(min=4.48e-5, max=5e-3) = 5.6e-5 "Motor inductance (Table 1 initial)";
-  parameter BrakeByWire.Units.Resistance R_m(min=2.5e-2, max=1e-1) = 5e-2 "Motor resistance (Table 1 initial)";
-  parameter BrakeByWire.Units.MomentOfInertia J_m(min=6.0e-5, max=5.8e-4) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)";
-  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=2.0e-4, max=1.5e-2) = 9e-3 "Viscous friction of the drive train (Table 1 initial)";
-  parameter BrakeByWire.Units.LeadPerAngle N_s(min=7.96e-5, max=7.96e-4) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)";
-  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0.022556390977443608, max=0.06766917293233082) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=2.3e7, max=4.3e7) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)";
-  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=5.0e-2, max=5.2e-1) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)";
-  parameter BrakeByWire.Units.Angle alpha(min=0.17453292519943295, max=0.42760566673861075) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)";
-  parameter BrakeByWire.Units.Mass m_w(min=0.1, max=0.5) = 0.3 "Wedge mass (Table 1 initial)";
-  parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)";
-  parameter BrakeByWire.Units.DimensionlessRatio mu_cal(min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)";
-  parameter BrakeByWire.Units.TranslationalSpringConstant K_ax(min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)";
-  parameter BrakeByWire.Units.TranslationalDampingConstant D_ax(min=0) = 9.3279e-5 "Axial damping of the shaft (first author's model)";
-  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)";
-  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)";
-  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)";
-  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "LuGre Stribeck speed (estimate)";
-  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)";
-  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)";
-  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)";
-  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)";
+  parameter BrakeByWire.Units.Inductance L_m(min=0) = 5.6e-5 "Motor inductance (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Resistance R_m(min=0) = 5e-2 "Motor resistance (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.MomentOfInertia J_m(min=0) = 2.9e-4 "Moment of inertia of motor, gears and screw (Table 1 initial; Table 1 prints kg m^2 s^-2)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant D_m(min=0) = 9e-3 "Viscous friction of the drive train (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.LeadPerAngle N_s(min=0) = 4.77e-4 "Screw lead per radian (Table 1 initial N_s; 3 mm lead in the first author's model)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.DimensionlessRatio N_p(min=0) = 4.17e-2 "Gear reduction (Table 1 initial N_p, bounds 6/266..18/266; 1/24 in the first author's model)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_cal(min=0) = 3.35e7 "Caliper and wedge-to-disc stiffness (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.ElectricalTorqueConstant K_t(min=0) = 6.97e-2 "Motor torque and back-EMF constant (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Angle alpha(min=0, max=1.5707963267948966) = 0.17453292519943295 "Wedge angle (Table 1 initial, 10 deg; bounds 10..24.5 deg)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Mass m_w(min=0) = 0.3 "Wedge mass (Table 1 initial)" annotation (Dialog(group="Table 1 (optimized by the paper)"));
+  parameter BrakeByWire.Units.Length x_0(min=0) = 0 "Pad clearance in the normal direction (Eqs 9e and 9g carry none)" annotation (Dialog(group="Other"));
+  parameter BrakeByWire.Units.DimensionlessRatio mu_cal(min=0) = 0.35 "Friction coefficient between pad and disc (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.TranslationalSpringConstant K_ax(min=0) = 7.5e8 "Axial stiffness of the shaft (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.TranslationalDampingConstant D_ax(min=0) = 9.3279e-5 "Axial damping of the shaft (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalSpringConstant sigma_0(min=0) = 1e3 "LuGre bristle stiffness (estimate: bristle mode about 300 Hz)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_1(min=0) = 1.077 "LuGre bristle damping (estimate: 2 sqrt(sigma_0 J_m) at the initial J_m)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.RotationalDampingConstant sigma_2(min=0) = 0 "LuGre viscous coefficient (estimate: D_m carries the viscous friction)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.AngularVelocity omega_s(min=0) = 0.5 "LuGre Stribeck speed (estimate)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.DimensionlessRatio j(min=0) = 2 "LuGre Stribeck shape exponent (estimate: Gaussian)" annotation (Dialog(group="Estimates (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Torque C(min=0) = 0.0304 "Coulomb torque at no load, Eq 10d (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.TorquePerForce G(min=0) = 1.17e-5 "Coulomb and static torque per clamp force, Eq 10d (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
+  parameter BrakeByWire.Units.Torque tau_s(min=0) = 0.0379 "Static friction torque at no load (first author's model)" annotation (Dialog(group="First author's model (docs/parameters.md)"));
 
   BrakeByWire.Interfaces.RealInput V_in(unit="V") "Motor voltage"
-    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    annotation (Placement(transformation(extent={{-130,-10},{-110,10}}), iconTransformation(extent={{-140,-20},{-100,20}})));
   BrakeByWire.Interfaces.RealOutput F_cl(unit="N") "Clamp (normal) force K_cal X_w tan(alpha)"
-    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+    annotation (Placement(transformation(extent={{100,35},{120,55}}), iconTransformation(extent={{100,50},{120,70}})));
   BrakeByWire.Interfaces.RealOutput P_usage(unit="W") "Electrical power drawn, V_in*I_m"
-    annotation (Placement(transformation(extent={{100,20},{120,40}})));
+    annotation (Placement(transformation(extent={{100,-30},{120,-10}}), iconTransformation(extent={{100,20},{120,40}})));
   BrakeByWire.Interfaces.RealOutput E_usage(unit="J", start=0, fixed=true, nominal=10) "Electrical energy drawn, the integral of P_usage"
-    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    annotation (Placement(transformation(extent={{100,-60},{120,-40}}), iconTransformation(extent={{100,-10},{120,10}})));
   BrakeByWire.Interfaces.RealOutput I_m(unit="A") "Motor current (measured)"
-    annotation (Placement(transformation(extent={{100,-40},{120,-20}})));
+    annotation (Placement(transformation(extent={{100,80},{120,100}}), iconTransformation(extent={{100,-40},{120,-20}})));
   BrakeByWire.Interfaces.RealOutput omega_m(unit="rad/s") "Motor speed (measured)"
-    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+    annotation (Placement(transformation(extent={{100,58},{120,78}}), iconTransformation(extent={{100,-70},{120,-50}})));
 
   BrakeByWire.Actuators.Components.MotorDrive drive(L_m=L_m, R_m=R_m, J_m=J_m, D_m=D_m, N=N_s*N_p, K_t=K_t,
     sigma_0=sigma_0, sigma_1=sigma_1, sigma_2=sigma_2, omega_s=omega_s, j=j, C=C, G=G, tau_s=tau_s)
@@ -64,32 +64,20 @@ model EWB "Electronic wedge brake (Eqs 9a-9h with LuGre friction, Eq 10)"
   BrakeByWire.Units.Power P_source = drive.supply.power + wedge.discPower "Power delivered by all sources (supply and disc friction)";
   BrakeByWire.Units.Power P_loss = drive.P_loss + shaftDamping.lossPower "Power dissipated by all dissipative elements";
   BrakeByWire.Units.Energy E_stored = drive.E_stored + shaftStiffness.energy + wedgeMass.energy + caliper.energy "Energy held by all storage elements";
-protected
-  constant Real boundSlack = 1e-9
-    "Relative slack on Table 1's bounds, that of orchestrator.physics.parameters.check_values (a log-scaled search box reaches its corners up to rounding)";
 equation
-  // Parameter checks, made once at initialization: Table 1's bounds for the parameters it optimizes
-  // (with the relative slack boundSlack), the sign of the others.
-  assert(L_m >= 4.48e-5*(1 - boundSlack) and L_m <= 0.005*(1 + boundSlack),
-    "EWB: L_m (motor inductance) must lie within Table 1's bounds [4.48e-5, 0.005] H");
-  assert(R_m >= 0.025*(1 - boundSlack) and R_m <= 0.1*(1 + boundSlack),
-    "EWB: R_m (motor resistance) must lie within Table 1's bounds [0.025, 0.1] Ohm");
-  assert(J_m >= 6e-5*(1 - boundSlack) and J_m <= 0.00058*(1 + boundSlack),
-    "EWB: J_m (moment of inertia of motor, gears and screw) must lie within Table 1's bounds [6e-5, 0.00058] kg.m2");
-  assert(D_m >= 0.0002*(1 - boundSlack) and D_m <= 0.015*(1 + boundSlack),
-    "EWB: D_m (viscous friction of the drive train) must lie within Table 1's bounds [0.0002, 0.015] N.m.s/rad");
-  assert(N_s >= 7.96e-5*(1 - boundSlack) and N_s <= 0.000796*(1 + boundSlack),
-    "EWB: N_s (screw lead per radian) must lie within Table 1's bounds [7.96e-5, 0.000796] m/rad");
-  assert(N_p >= 6/266*(1 - boundSlack) and N_p <= 18/266*(1 + boundSlack),
-    "EWB: N_p (gear reduction) must lie within Table 1's bounds [6/266, 18/266]");
-  assert(K_cal >= 2.3e7*(1 - boundSlack) and K_cal <= 4.3e7*(1 + boundSlack),
-    "EWB: K_cal (caliper and wedge-to-disc stiffness) must lie within Table 1's bounds [2.3e7, 4.3e7] N/m");
-  assert(K_t >= 0.05*(1 - boundSlack) and K_t <= 0.52*(1 + boundSlack),
-    "EWB: K_t (motor torque and back-EMF constant) must lie within Table 1's bounds [0.05, 0.52] N.m/A");
-  assert(alpha >= 0.17453292519943295*(1 - boundSlack) and alpha <= 0.4276056667386107*(1 + boundSlack),
-    "EWB: alpha (wedge angle) must lie within Table 1's bounds [10, 24.5] deg");
-  assert(m_w >= 0.1*(1 - boundSlack) and m_w <= 0.5*(1 + boundSlack),
-    "EWB: m_w (wedge mass) must lie within Table 1's bounds [0.1, 0.5] kg");
+  // Parameter checks, made once at initialization: the physical range of every parameter (Table 1's
+  // bounds are the optimizer's search box, not a limit of the model: orchestrator.physics.parameters).
+  assert(L_m > 0, "EWB: L_m (motor inductance) must be positive");
+  assert(R_m > 0, "EWB: R_m (motor resistance) must be positive");
+  assert(J_m > 0, "EWB: J_m (moment of inertia of motor, gears and screw) must be positive");
+  assert(D_m > 0, "EWB: D_m (viscous friction of the drive train) must be positive");
+  assert(N_s > 0, "EWB: N_s (screw lead per radian) must be positive");
+  assert(N_p > 0, "EWB: N_p (gear reduction) must be positive");
+  assert(K_cal > 0, "EWB: K_cal (caliper and wedge-to-disc stiffness) must be positive");
+  assert(K_t > 0, "EWB: K_t (motor torque and back-EMF constant) must be positive");
+  assert(alpha > 0 and alpha < 1.5707963267948966,
+    "EWB: alpha (wedge angle) must lie within 0 < alpha < pi/2 rad");
+  assert(m_w > 0, "EWB: m_w (wedge mass) must be positive");
   assert(x_0 >= 0, "EWB: x_0 (pad clearance) must be zero or positive");
   assert(mu_cal >= 0, "EWB: mu_cal (pad friction coefficient) must be zero or positive");
   assert(K_ax > 0, "EWB: K_ax (shaft axial stiffness) must be positive");
@@ -112,10 +100,10 @@ equation
   connect(wedgeTravel.portsOut[1], wedgeMass.port) annotation (Line(points={{24,0},{24,30}}, color={0,0,0}));
   connect(wedgeTravel.portsOut[2], wedge.port_a) annotation (Line(points={{24,0},{35,0}}, color={0,0,0}));
   connect(wedge.port_b, caliper.port) annotation (Line(points={{55,0},{65,0}}, color={0,0,0}));
-  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,60},{110,60}}, color={0,0,127}));
+  connect(caliper.F, F_cl) annotation (Line(points={{75,11},{75,45},{110,45}}, color={0,0,127}));
   connect(caliper.F, drive.F_n) annotation (Line(points={{75,11},{75,20},{90,20},{90,-90},{-70,-90},{-70,-24}}, color={0,0,127}));
-  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,68},{94,68},{94,-30},{110,-30}}, color={0,0,127}));
-  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,62},{97,62},{97,-60},{110,-60}}, color={0,0,127}));
+  connect(drive.I_m, I_m) annotation (Line(points={{-76.2,22},{-76.2,90},{110,90}}, color={0,0,127}));
+  connect(drive.omega_m, omega_m) annotation (Line(points={{-62.8,22},{-62.8,68},{110,68}}, color={0,0,127}));
   P_usage = V_in*I_m;
   der(E_usage) = P_usage;
   annotation (
