@@ -21,7 +21,8 @@ import pytest
 from orchestrator.loop import closed_loop, fastloop
 from orchestrator.errors import ClosedLoopFailure
 from orchestrator.control import cascade
-from orchestrator.loop.fastloop import build
+from orchestrator.control.discrete import CONTROL_RATE
+from orchestrator.loop.fastloop import build, kernel
 from orchestrator.loop.fastloop import loop as fastloop_loop
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.loop.metrics import metrics
@@ -134,16 +135,57 @@ def compare(actuator: str, params, scenario: Scenario, fmu: Path, reference=None
     return out
 
 
-def assert_fast_path_matches(actuator: str, params, scenario: Scenario, fmu: Path, reference=None) -> None:
-    """``compare`` within the tolerances; a case the reference fails must fail the same way at the same sample."""
-    found = compare(actuator, params, scenario, fmu, reference)
-    if isinstance(found, tuple):
-        fast, reference_failure = (_failure_kind(text) for text in found)
-        assert fast == reference_failure, found
-        return
+BEFORE_FAILURE = 20
+"""Samples (1 ms at 20 kHz) before a failure the runs are compared up to: the failure's time is printed
+to 0.1 ms, so the sample it names is known to +-2 samples."""
+FAILURE_VALUE_TOLERANCE = 1e-3
+"""Relative deviation of the numbers a failure message reports (printed to 4 significant digits, or
+in full: measured 2.5e-13 on EWB random point 8's omega_ref)."""
+
+
+def _failure_numbers(text: str) -> list[float]:
+    """The numbers after the reason in a failure text (``nan`` included), in order."""
+    return [float(v) for v in re.findall(r"(?<![\w.])(?:nan|-?\d+\.?\d*(?:e[-+]?\d+)?)(?![\w.])",
+                                          text[len(_failure_kind(text)):])]
+
+
+def _failure_time(text: str) -> float:
+    return float(re.search(r" at t = ([\d.]+) s", text).group(1))
+
+
+def assert_same_failure(actuator: str, params, scenario: Scenario, fmu: Path, fast: str, reference: str) -> None:
+    """Both paths failed: the same way at the same sample, with the same offending values (within
+    FAILURE_VALUE_TOLERANCE), and the runs up to BEFORE_FAILURE samples before it within the tolerances."""
+    assert _failure_kind(fast) == _failure_kind(reference), (fast, reference)
+    fast_values, reference_values = _failure_numbers(fast), _failure_numbers(reference)
+    assert len(fast_values) == len(reference_values), (fast, reference)
+    for f, r in zip(fast_values, reference_values):
+        assert (math.isnan(f) and math.isnan(r)) or math.isclose(f, r, rel_tol=FAILURE_VALUE_TOLERANCE), (fast, reference)
+    samples = round(_failure_time(reference) * CONTROL_RATE) - BEFORE_FAILURE
+    assert samples > 0, reference
+    before = replace(scenario, duration=samples / CONTROL_RATE)
+    found = compare(actuator, params, before, fmu)
+    assert isinstance(found, dict), f"the run up to {before.duration} s failed: {found}"
+    assert_within_tolerances(found)
+
+
+def assert_within_tolerances(found: dict[str, float]) -> None:
     for name, value in found.items():
         bound = TOLERANCE_OF_PEAK[name] if name in TOLERANCE_OF_PEAK else METRIC_TOLERANCE[name]
         assert value <= bound, f"{name}: {value:.3g} (bound {bound:g})"
+
+
+def assert_fast_path_matches(actuator: str, params, scenario: Scenario, fmu: Path, reference=None) -> None:
+    """``compare`` within the tolerances; a case the reference fails must fail the same way at the same
+    sample (``assert_same_failure``)."""
+    found = compare(actuator, params, scenario, fmu, reference)
+    if isinstance(found, tuple):
+        fast, reference_failure = found
+        assert isinstance(fast, str) and isinstance(reference_failure, str), \
+            f"only one path failed: {fast if isinstance(fast, str) else reference_failure}"
+        assert_same_failure(actuator, params, scenario, fmu, fast, reference_failure)
+        return
+    assert_within_tolerances(found)
 
 
 @pytest.mark.parametrize("actuator, parameter_set_name, scenario_name", PAPER_CASES)
@@ -161,6 +203,21 @@ def test_fast_path_matches_the_reference_loop_at_random_points(fmus, reference_r
                                      reference_runs[actuator, k, "step"])
         except AssertionError as err:
             raise AssertionError(f"{actuator} random point {k} {params}: {err}") from None
+
+
+def test_newton_from_the_last_step_saves_evaluations_not_accuracy(fmus, monkeypatch):
+    """The motors' Newton starts from the last step's stages (loop.NEWTON_START): on the EMB's initial set
+    it takes 185,033 right-hand-side evaluations for the 2 s step where stiff.py's start takes 325,495
+    (measured), and the two runs agree to a tenth of the reference tolerances, since Newton converges to
+    the same tolerance from either start (measured: at most 2.6e-9 of peak, I_m; F_cl 3.9e-11)."""
+    p, scenario = parameter_set("EMB", "initial"), SCENARIOS["step"]
+    ours, ours_work = fastloop.simulate("EMB", p, scenario, fmu=fmus["EMB"])
+    monkeypatch.setitem(fastloop_loop.NEWTON_START, "EMB", (kernel.START_RHS, 0))
+    theirs, theirs_work = fastloop.simulate("EMB", p, scenario, fmu=fmus["EMB"])
+    assert ours_work.rhs_evaluations < 0.7 * theirs_work.rhs_evaluations, (ours_work, theirs_work)
+    for column in list(theirs.frame.columns)[2:]:
+        f, r = ours.frame[column].to_numpy(), theirs.frame[column].to_numpy()
+        assert np.max(np.abs(f - r)) <= 0.1 * TOLERANCE_OF_PEAK[column.split(" [")[0]] * np.max(np.abs(r)), column
 
 
 def _sign_flipped(design, loops):

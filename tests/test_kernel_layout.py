@@ -20,6 +20,7 @@ STRUCTURES = {"bbw_problem": kernel.Problem, "bbw_outcome": kernel.Outcome}
 """kernel.h's typedef name of each ctypes structure of kernel.py."""
 CONSTANTS = {"BBW_MAX_OUTPUTS": kernel.MAX_OUTPUTS, "BBW_MESSAGE": kernel.MESSAGE,
              "BBW_VALVES": kernel.VALVES, "BBW_MOTOR": kernel.MOTOR,
+             "BBW_START_RHS": kernel.START_RHS, "BBW_LAST_STEP": kernel.LAST_STEP,
              "BBW_OK": kernel.OK, "BBW_NONFINITE_MEASUREMENT": kernel.NONFINITE_MEASUREMENT,
              "BBW_FORCE_LIMIT": kernel.FORCE_LIMIT, "BBW_NONFINITE_CONTROL": kernel.NONFINITE_CONTROL,
              "BBW_INTEGRATION_FAILED": kernel.INTEGRATION_FAILED, "BBW_FMU_ERROR": kernel.FMU_ERROR,

@@ -30,6 +30,16 @@ from orchestrator.physics.plant_signals import plant_units
 from orchestrator.physics.scenarios import Scenario
 from orchestrator.physics.stop import V_STOP
 
+RETRY_ITERATIONS = 30
+"""Newton iterations of the stop's last try of a step before it is halved (bbw_problem.retry_iterations).
+The corner's stages can converge slowly, not diverge: with stiff.py's 6 iterations and then halving,
+the EHB's full-braking stop on snow with ABS (paper_nl) halved 308,000 of its 315,000 steps and cost
+154 model evaluations per sample; with 30 iterations first, 5,600 steps are halved, 60 evaluations
+per sample (measured minutes apart at the same load: 95 s against 25 s). Both are Newton solutions to the
+same tolerance, but a stop under ABS amplifies differences that small: its energy moved by 1.4e-4
+relative, its stopping distance by 1.7e-6, its peak power (a spike) by 13 %. No other loop of the
+kernel retries."""
+
 
 def corner_outputs(actuator: str) -> list[str]:
     """The corner outputs the kernel reads, in its order: the actuator's, then the vehicle's."""
@@ -47,6 +57,9 @@ def _stop_problem(setup: StopSetup, rate: float, fmu) -> kernel.Problem:
         problem.n_outputs = len(outputs)
     stop = setup.stop
     problem.stop_on = 1
+    problem.retry_iterations = RETRY_ITERATIONS
+    problem.refresh_iterations = 0      # the corner's stages take 3 iterations nearly every step: the EMB's
+    #                                     refresh would recompute its Jacobian at 312,504 of 310,525 samples
     problem.driver_gain = setup.driver_gain
     problem.demand = stop.demand
     problem.rise_time = stop.rise_time

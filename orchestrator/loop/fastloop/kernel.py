@@ -20,6 +20,8 @@ MESSAGE = 512
 
 VALVES, MOTOR = 0, 1
 """enum bbw_kind."""
+START_RHS, LAST_STEP = 0, 1
+"""enum bbw_predictor."""
 OK, NONFINITE_MEASUREMENT, FORCE_LIMIT, NONFINITE_CONTROL, INTEGRATION_FAILED, FMU_ERROR, BAD_PROBLEM = range(7)
 """enum bbw_status."""
 
@@ -37,6 +39,7 @@ class Problem(ctypes.Structure):
                 ("friction_on", c_int), ("friction", c_double * 6), ("friction_band", c_double),
                 ("omega_approach", c_double), ("contact_force", c_double), ("approach_on", c_int), ("deadband", c_double), ("force_limit", c_double),
                 ("newton_tol", c_double), ("newton_max_iter", c_int), ("max_splits", c_int),
+                ("stage_predictor", c_int), ("refresh_iterations", c_int), ("retry_iterations", c_int),
                 ("stop_on", c_int), ("driver_gain", c_double), ("demand", c_double), ("rise_time", c_double),
                 ("v_stop", c_double), ("v_output", c_int), ("slip_output", c_int), ("slip_on", c_int),
                 ("slip_every", c_int), ("slip_target", c_double), ("slip_road", c_double * 3), ("slip_controller", POINTER(c_double)),

@@ -49,6 +49,17 @@ _PLANTS_LOCK = threading.Lock()
 """Guards ``_PLANTS`` itself (threads add and drop entries)."""
 
 
+NEWTON_START = {"EHB": (kernel.START_RHS, 0), "EMB": (kernel.LAST_STEP, 3), "EWB": (kernel.LAST_STEP, 0)}
+"""Per actuator, where the SDIRK's Newton iteration starts each stage (kernel.h's bbw_predictor) and
+after how slow a stage the Jacobian is refreshed (bbw_problem.refresh_iterations; 0: only when Newton
+fails, as stiff.py). Chosen by the right-hand-side evaluations per 50 us sample they cost on the
+initial set's 2 s step (measured, `python -m orchestrator.bench`): the motor plants' stages are
+stiff, so f at the step's start predicts them badly and the last step's stages well (EMB 8.1 -> 4.6,
+EWB 7.6 -> 5.2); the EHB's stages jump with the valve commands from sample to sample, so the last step
+predicts them badly (5.5 -> 7.7) and it keeps stiff.py's start. Newton converges to the same
+tolerance either way, so the result moves by less than that tolerance (tests/test_fastloop.py)."""
+
+
 @dataclass(frozen=True)
 class KernelWork:
     """What one kernel run did: its wall time [s], right-hand-side and Jacobian evaluations, and
@@ -201,7 +212,8 @@ def kernel_problem(actuator: str, p: Mapping[str, float], scenario: Scenario, ra
         n_params=len(param_names), n_inputs=len(arrays["input_refs"]), n_outputs=len(arrays["output_refs"]),
         n_states=len(fmu.states) if fmu else 0, n_controllers=len(controllers),
         deadband=EHB_DEADBAND, force_limit=FORCE_LIMIT, friction_band=FRICTION_BAND,
-        newton_tol=stiff.TOLERANCE, newton_max_iter=stiff.MAX_ITERATIONS, max_splits=stiff.MAX_SPLITS, **arrays)
+        newton_tol=stiff.TOLERANCE, newton_max_iter=stiff.MAX_ITERATIONS, max_splits=stiff.MAX_SPLITS,
+        stage_predictor=NEWTON_START[actuator][0], refresh_iterations=NEWTON_START[actuator][1], **arrays)
     if actuator != "EHB":
         friction, approach = motor_aids(actuator, p, compensate_friction)
         problem.omega_approach = approach.omega_approach

@@ -18,6 +18,12 @@
 
 enum bbw_kind { BBW_VALVES = 0, BBW_MOTOR = 1 };
 
+/* Newton's starting point for the stages of a full step (a split step always starts as stiff.py's):
+ * BBW_START_RHS: stage 1 from f at the step's start, stage i from stage i - 1 (stiff.py's, one model
+ * evaluation more per step); BBW_LAST_STEP: stage i from the last full step's stage i, moved by the
+ * change the stage before it showed against the last step (stage 1: unmoved). */
+enum bbw_predictor { BBW_START_RHS = 0, BBW_LAST_STEP = 1 };
+
 /* Outcome of a run; status 0 is success, the others say where it stopped. */
 enum bbw_status {
     BBW_OK = 0,
@@ -58,6 +64,11 @@ typedef struct {
     double newton_tol;              /* Newton stops when every correction < tol * scale */
     int newton_max_iter;            /* Newton iterations per stage before a step counts as failing */
     int max_splits;                 /* halvings of a failing step before the integration fails */
+    int stage_predictor;            /* enum bbw_predictor: where each stage's Newton iteration starts */
+    int refresh_iterations;         /* a step whose slowest stage took this many Newton iterations
+                                       refreshes the Jacobian for the next (0: only when Newton fails) */
+    int retry_iterations;           /* a step Newton fails even with a fresh Jacobian is tried once more
+                                       with this many iterations before it is halved (0: halved at once) */
     /* The stop's outer loop (orchestrator/loop/stop.py), used when stop_on is 1: the driver's
      * force replaces the force reference above, the slip loop may lower it, and the run ends at
      * the first sample whose vehicle speed is below v_stop (outcome step: the last row written). */

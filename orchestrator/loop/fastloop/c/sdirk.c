@@ -32,6 +32,9 @@ void sdirk_init(sdirk *s, bbw_plant *plant, const bbw_problem *problem)
     s->tol = problem->newton_tol;
     s->max_iter = problem->newton_max_iter;
     s->max_splits = problem->max_splits;
+    s->predictor = problem->stage_predictor;
+    s->refresh_iterations = problem->refresh_iterations;
+    s->retry_iterations = problem->retry_iterations;
 }
 
 static int jacobian(sdirk *s, double t, const double *x)
@@ -103,6 +106,7 @@ static int stage(sdirk *s, double t, const double *base, double h, double *k)
             return DIVERGED;
         }
         if (size < s->tol) {
+            s->slowest = it + 1 > s->slowest ? it + 1 : s->slowest;
             return CONVERGED;
         }
     }
@@ -113,37 +117,41 @@ static int stage(sdirk *s, double t, const double *base, double h, double *k)
 static int attempt(sdirk *s, double t, const double *x, double h, double *x1)
 {
     int n = s->n, r;
-    double k1[BBW_MAX_STATES], k2[BBW_MAX_STATES], k3[BBW_MAX_STATES], base[BBW_MAX_STATES];
-    if (fmu_derivatives(s->plant, t, x, k1)) {
+    int last_step = s->predictor == BBW_LAST_STEP && s->stages_h == h;
+    double k[3][BBW_MAX_STATES], base[BBW_MAX_STATES];
+    if (last_step) {
+        memcpy(k[0], s->stages[0], sizeof k[0]);
+    } else if (fmu_derivatives(s->plant, t, x, k[0])) {
         return BBW_FMU_ERROR;
     }
-    if ((r = stage(s, t + GAMMA * h, x, h, k1)) != CONVERGED) {
-        return r;
-    }
-    memcpy(k2, k1, sizeof k2);
-    for (int i = 0; i < n; i++) {
-        base[i] = x[i] + h * A21 * k1[i];
-    }
-    if ((r = stage(s, t + C2 * h, base, h, k2)) != CONVERGED) {
-        return r;
-    }
-    memcpy(k3, k2, sizeof k3);
-    for (int i = 0; i < n; i++) {
-        base[i] = x[i] + h * B1 * k1[i] + h * B2 * k2[i];
-    }
-    if ((r = stage(s, t + h, base, h, k3)) != CONVERGED) {
-        return r;
+    memcpy(base, x, sizeof(double) * (size_t)n);
+    static const double c[3] = {GAMMA, C2, 1.0};
+    for (int j = 0; j < 3; j++) {
+        for (int i = 0; i < n && j > 0; i++) {
+            base[i] = j == 1 ? x[i] + h * A21 * k[0][i] : x[i] + h * B1 * k[0][i] + h * B2 * k[1][i];
+            k[j][i] = last_step ? s->stages[j][i] + k[j - 1][i] - s->stages[j - 1][i] : k[j - 1][i];
+        }
+        if ((r = stage(s, t + c[j] * h, base, h, k[j])) != CONVERGED) {
+            return r;
+        }
     }
     for (int i = 0; i < n; i++) {
-        x1[i] = base[i] + h * GAMMA * k3[i];
+        x1[i] = base[i] + h * GAMMA * k[2][i];
     }
+    memcpy(s->stages, k, sizeof k);
+    s->stages_h = h;
     return CONVERGED;
 }
 
-/* stiff.Sdirk3.step: cached Jacobian, then a fresh one, then two half steps, ``splits`` halvings
+/* stiff.Sdirk3.step: cached Jacobian, then a fresh one (then, with retry_iterations, the fresh one
+ * with more iterations), then two half steps, ``splits`` halvings
  * deep so far; a step that still fails max_splits halvings deep is an integration failure. */
 static int step(sdirk *s, double t, const double *x, double h, int splits, double *x1)
 {
+    if (s->refresh_iterations > 0 && s->slowest >= s->refresh_iterations) {
+        s->have_jacobian = 0;
+    }
+    s->slowest = 0;
     for (int fresh = 0; fresh < 2; fresh++) {
         if (!s->have_jacobian || fresh) {
             if (jacobian(s, t, x)) {
@@ -158,6 +166,15 @@ static int step(sdirk *s, double t, const double *x, double h, int splits, doubl
         }
         if (r == BBW_FMU_ERROR) {
             return r;
+        }
+    }
+    if (s->retry_iterations > s->max_iter) {     /* Newton slow, not diverging: let it run longer */
+        int limit = s->max_iter;
+        s->max_iter = s->retry_iterations;
+        int r = attempt(s, t, x, h, x1);
+        s->max_iter = limit;
+        if (r != DIVERGED) {
+            return r == CONVERGED ? 0 : r;
         }
     }
     if (splits >= s->max_splits) {

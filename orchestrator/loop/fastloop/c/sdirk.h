@@ -13,12 +13,18 @@ typedef struct {
     double tol;
     int max_iter;
     int max_splits;             /* halvings of a failing step before the integration fails */
+    int predictor;              /* enum bbw_predictor */
+    int refresh_iterations;     /* bbw_problem.refresh_iterations */
+    int retry_iterations;       /* bbw_problem.retry_iterations */
+    int slowest;                /* Newton iterations of the slowest stage of the last step */
     double failed_step;         /* [s]: the step that failed after max_splits halvings */
     int have_jacobian, have_lu;
     double lu_h;                /* step the factorization is for [s] */
     double J[BBW_MAX_STATES * BBW_MAX_STATES];
     double LU[BBW_MAX_STATES * BBW_MAX_STATES];
     size_t pivot[BBW_MAX_STATES];
+    double stages[3][BBW_MAX_STATES];   /* the last converged full step's stages */
+    double stages_h;                    /* that step [s]; 0: none yet this run */
     long jacobian_evaluations;
     long state_events;
 } sdirk;
