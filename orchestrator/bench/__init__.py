@@ -14,12 +14,13 @@ from pathlib import Path
 from threadpoolctl import threadpool_limits
 
 from orchestrator import ACTUATORS
+from orchestrator.bench.goals import goals, goals_table
 from orchestrator.bench.soak import soak, soak_in_worker, soak_table
 from orchestrator.bench.throughput import throughput, throughput_scaling
 from orchestrator.bench.timing import evaluations, fmus_from_clean, machine, master_loop_profile
 
-__all__ = ["evaluations", "fmus_from_clean", "machine", "main", "master_loop_profile", "soak", "soak_in_worker",
-           "soak_table", "table", "throughput", "throughput_scaling"]
+__all__ = ["evaluations", "fmus_from_clean", "goals", "goals_table", "machine", "main", "master_loop_profile", "soak",
+           "soak_in_worker", "soak_table", "table", "throughput", "throughput_scaling"]
 
 
 def table(results: dict) -> str:
@@ -63,12 +64,14 @@ def table(results: dict) -> str:
                      f"{a['fast_settling_time_s']:8.5f}/{a['reference_settling_time_s']:<8.5f} "
                      f"{a['fast_overshoot_pct']:7.4f}/{a['reference_overshoot_pct']:<7.4f}")
     lines.append("")
-    lines.append(f"{'actuator':8} {'design s':>9} {'kernel s':>9} {'rest s':>8} {'RHS evals':>10} {'Jacobians':>10} "
-                 f"{'events':>7} {'us/RHS':>7}")
+    lines.append(f"{'actuator':8} {'design s':>9} {'kernel s':>9} {'rest s':>8} {'RHS evals':>10} {'per sample':>10} "
+                 f"{'Jacobians':>10} {'events':>7} {'us/RHS':>7} {'us/sample':>9}")
     for q in results["profile"]:
         lines.append(f"{q['actuator']:8} {q['design_s']:9.4f} {q['kernel_s']:9.4f} {q['rest_s']:8.4f} "
-                     f"{q['rhs_evaluations']:10d} {q['jacobian_evaluations']:10d} {q['state_events']:7d} "
-                     f"{q['kernel_us_per_rhs']:7.3f}")
+                     f"{q['rhs_evaluations']:10d} {q['rhs_evaluations_per_sample']:10.2f} {q['jacobian_evaluations']:10d} "
+                     f"{q['state_events']:7d} {q['kernel_us_per_rhs']:7.3f} {q['kernel_us_per_sample']:9.3f}")
+    if "goals" in results:
+        lines += ["", goals_table(results["goals"])]
     return "\n".join(lines)
 
 
@@ -93,6 +96,7 @@ def main(argv: list[str] | None = None) -> dict:
         results.update(throughput())
         results["throughput_scaling"] = throughput_scaling(results)
         results["fmus_from_clean"] = fmus_from_clean()
+        results["goals"] = goals(results)
     if args.soak:
         results["soak"] = soak_in_worker(evaluations=args.soak)
     results["machine"] = machine()

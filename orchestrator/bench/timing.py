@@ -33,7 +33,7 @@ from orchestrator.loop import closed_loop, fastloop
 from orchestrator.control.cascade import design
 from orchestrator.loop.fmu_loop import FMUClosedLoop
 from orchestrator.fmi.plant import FMUPlant
-from orchestrator.control.discrete import sampled_controllers
+from orchestrator.control.discrete import CONTROL_RATE, sampled_controllers
 from orchestrator.loop.metrics import metrics
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS
@@ -115,10 +115,13 @@ def _profile(actuator, p, runs: int) -> dict:
         total_times.append(time.perf_counter() - start)
         kernel_times.append(work.kernel_s)
     design_s, kernel_s = statistics.median(design_times), statistics.median(kernel_times)
+    samples = round(scenario.duration * CONTROL_RATE)
     return {"actuator": actuator, "design_s": design_s, "kernel_s": kernel_s,
             "rest_s": statistics.median(total_times) - design_s - kernel_s, "rhs_evaluations": work.rhs_evaluations,
             "jacobian_evaluations": work.jacobian_evaluations, "state_events": work.state_events,
-            "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6}
+            "samples": samples, "rhs_evaluations_per_sample": work.rhs_evaluations / samples,
+            "kernel_us_per_rhs": kernel_s / work.rhs_evaluations * 1e6,
+            "kernel_us_per_sample": kernel_s / samples * 1e6}
 
 
 def fmus_from_clean() -> dict:
