@@ -148,11 +148,20 @@ def worker_pool(workers: int, threads_per_worker: int | None = 1) -> ProcessPool
                                initializer=_start_worker, initargs=(threads_per_worker, os.getpid()))
 
 
-def evaluate_point_on_dask(objective: Objective, params: Mapping[str, float]) -> PointResult:
-    """:func:`evaluate_point` on a Dask worker, whose pools are capped at one thread on first use
-    (Dask's nanny sets OPENBLAS_NUM_THREADS=1 by default; this holds for workers started otherwise)."""
+def evaluate_points_on_dask(objective: Objective, points: list[Mapping[str, float]]) -> list[PointResult]:
+    """:func:`evaluate_point` of each of ``points`` on a Dask worker, whose pools are capped at one
+    thread on first use (Dask's nanny sets OPENBLAS_NUM_THREADS=1 by default; this holds for workers
+    started otherwise)."""
     limit_native_threads(1)
-    return evaluate_point(objective, params)
+    return [evaluate_point(objective, params) for params in points]
+
+
+TASKS_PER_WORKER = 4
+"""A batch goes to Dask as about this many tasks per worker, each evaluating a slice of its points.
+The scheduler, which runs beside the workers on the same cores, spends its CPU per task (27 ms per
+one-point task, measured by `make bench`'s this_process_cpu_s_per_eval, against 0.6 ms for a process
+pool): slices spread that over several evaluations, and four per worker still balance the
+evaluations' unequal times."""
 
 
 class SerialBackend:
@@ -273,26 +282,31 @@ class DaskBackend:
     def run(self, objective: Objective, jobs: Iterable[tuple[Any, Mapping[str, float]]]):
         from distributed import as_completed
 
+        jobs = [(tag, dict(params)) for tag, params in jobs]
         futures = {}
-        submit = lambda params: self._client.submit(  # noqa: E731 - pure=False: two identical points
-            evaluate_point_on_dask, objective, dict(params), pure=False)  # are still two evaluations
-        for tag, params in jobs:
-            futures[submit(params)] = (tag, params, 1)
+        submit = lambda chunk: self._client.submit(  # noqa: E731 - pure=False: two identical points
+            evaluate_points_on_dask, objective, [params for _, params, _ in chunk], pure=False)  # are two evaluations
+        size = max(1, math.ceil(len(jobs) / (TASKS_PER_WORKER * self.workers)))
+        for start in range(0, len(jobs), size):
+            chunk = [(tag, params, 1) for tag, params in jobs[start:start + size]]
+            futures[submit(chunk)] = chunk
         completed = as_completed(futures)
         for future in completed:
-            tag, params, attempt = futures.pop(future)
+            chunk = futures.pop(future)
             try:
-                result = future.result()
+                results = future.result()
             except Exception as err:  # noqa: BLE001 - KilledWorker, lost scheduler: the machinery's
-                result = PointResult(math.nan, "error", f"Dask could not evaluate this point: "
-                                     f"{type(err).__name__}: {err}", {}, {}, 0.0)
-            if result.status == "error" and attempt < MACHINERY_ATTEMPTS:
-                retry = submit(params)
-                futures[retry] = (tag, params, attempt + 1)
-                completed.add(retry)
-                continue
-            result.attempts = attempt
-            yield tag, result
+                results = [PointResult(math.nan, "error", f"Dask could not evaluate this point: "
+                                       f"{type(err).__name__}: {err}", {}, {}, 0.0) for _ in chunk]
+            for (tag, params, attempt), result in zip(chunk, results):
+                if result.status == "error" and attempt < MACHINERY_ATTEMPTS:
+                    retry = [(tag, params, attempt + 1)]     # alone: its slice's other points are done
+                    retry_future = submit(retry)
+                    futures[retry_future] = retry
+                    completed.add(retry_future)
+                    continue
+                result.attempts = attempt
+                yield tag, result
 
     def close(self) -> None:
         self._client.close()
