@@ -18,10 +18,10 @@ import pytest
 from orchestrator import bench
 from orchestrator.bench.throughput import BESIDE_DASK
 
-EHB_RHS_PER_SAMPLE = 5.6
-"""The EHB's right-hand-side evaluations per 50 us sample on the initial set's 2 s step: measured 5.4864
-(219,456 evaluations, the same in every run: a count, not a time); a change that costs more Newton
-iterations shows here."""
+EHB_RHS_PER_SAMPLE = 4.6
+"""The EHB's right-hand-side evaluations per 50 us sample on the initial set's 2 s step: measured 4.486
+(179,450 evaluations, the same in every run: a count, not a time; 5.486 before the first stage took f
+from the sample's own evaluation); a change that costs more Newton iterations shows here."""
 EVALUATION_FIELDS = {"actuator", "path", "median_s", "min_s", "max_s", "runs", "speedup_vs_reference"}
 THROUGHPUT_FIELDS = {"workers", "backend", "evals_per_s", "threads_per_worker", "rounds", "round_rates"}
 

@@ -54,10 +54,10 @@ NEWTON_START = {"EHB": (kernel.START_RHS, 0), "EMB": (kernel.LAST_STEP, 3), "EWB
 after how slow a stage the Jacobian is refreshed (bbw_problem.refresh_iterations; 0: only when Newton
 fails, as stiff.py). Chosen by the right-hand-side evaluations per 50 us sample they cost on the
 initial set's 2 s step (measured, `python -m orchestrator.bench`): the motor plants' stages are
-stiff, so f at the step's start predicts them badly and the last step's stages well (EMB 8.1 -> 4.6,
-EWB 7.6 -> 5.2); the EHB's stages jump with the valve commands from sample to sample, so the last step
-predicts them badly (5.5 -> 7.7) and it keeps stiff.py's start. Newton converges to the same
-tolerance either way, so the result moves by less than that tolerance (tests/test_fastloop.py)."""
+stiff, so f at the step's start predicts them badly and the last step's stages well (EMB 7.14 -> 4.62,
+EWB 6.62 -> 5.17); the EHB's stages jump with the valve commands from sample to sample, so the last step
+predicts them worse, and it keeps stiff.py's start (4.49). Newton converges to the same tolerance
+either way, so the result moves by less than that tolerance (tests/test_fastloop.py)."""
 
 
 @dataclass(frozen=True)

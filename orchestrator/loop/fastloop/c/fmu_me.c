@@ -167,6 +167,11 @@ int fmu_derivatives(bbw_plant *p, double t, const double *x, double *dx)
     return 0;
 }
 
+int fmu_current_derivatives(bbw_plant *p, double *dx)
+{
+    return failed(p, p->get_derivatives(p->component, dx, (size_t)p->n_states), "fmi2GetDerivatives");
+}
+
 int fmu_indicators(bbw_plant *p, double t, const double *x, double *z)
 {
     if (p->n_indicators == 0) {

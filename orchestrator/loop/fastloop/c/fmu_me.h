@@ -35,6 +35,10 @@ struct bbw_plant {
 /* Each returns 0 on success, or BBW_FMU_ERROR with the plant's log naming the call. */
 int fmu_start(bbw_plant *p, const bbw_problem *problem, double *x);
 int fmu_derivatives(bbw_plant *p, double t, const double *x, double *dx);
+/* The derivatives at the FMU's current point, without setting time or states: right after fmu_outputs
+ * they are what that evaluation computed (the runtime evaluates only when something was set since),
+ * so they cost no model evaluation and are not counted as one. */
+int fmu_current_derivatives(bbw_plant *p, double *dx);
 int fmu_indicators(bbw_plant *p, double t, const double *x, double *z);
 /* Continuous-time mode at (t, x) to event mode with the relations updated there. */
 int fmu_event(bbw_plant *p, double t, const double *x);

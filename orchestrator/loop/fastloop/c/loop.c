@@ -366,7 +366,7 @@ int bbw_run(bbw_plant *plant, const bbw_problem *p, double *rows, int n_columns,
         if (step == p->n_steps || (p->stop_on && y[p->v_output] < p->v_stop)) {
             break;
         }
-        if ((r = fmu_continuous(plant)) || (r = sdirk_advance(&s, t, p->h, x)) ||
+        if ((r = sdirk_start(&s, t)) || (r = fmu_continuous(plant)) || (r = sdirk_advance(&s, t, p->h, x)) ||
             (r = fmu_event(plant, (step + 1) * p->h, x))) {
             break;
         }

@@ -121,6 +121,8 @@ static int attempt(sdirk *s, double t, const double *x, double h, double *x1)
     double k[3][BBW_MAX_STATES], base[BBW_MAX_STATES];
     if (last_step) {
         memcpy(k[0], s->stages[0], sizeof k[0]);
+    } else if (s->have_start && t == s->start_t) {      /* x is the sample's start: a step from it, or its first half */
+        memcpy(k[0], s->start_rhs, sizeof k[0]);
     } else if (fmu_derivatives(s->plant, t, x, k[0])) {
         return BBW_FMU_ERROR;
     }
@@ -186,7 +188,7 @@ static int step(sdirk *s, double t, const double *x, double h, int splits, doubl
     return r ? r : step(s, t + h / 2, mid, h / 2, splits + 1, x1);
 }
 
-int sdirk_advance(sdirk *s, double t, double h, double *x)
+static int advance(sdirk *s, double t, double h, double *x)
 {
     int n = s->n, m = s->plant->n_indicators, r;
     double z0[BBW_MAX_INDICATORS], z1[BBW_MAX_INDICATORS], x1[BBW_MAX_STATES];
@@ -213,5 +215,19 @@ int sdirk_advance(sdirk *s, double t, double h, double *x)
         return r;
     }
     r = step(s, t_event, x1, (1.0 - theta) * h, 0, x);
+    return r;
+}
+
+int sdirk_start(sdirk *s, double t)
+{
+    s->start_t = t;
+    s->have_start = fmu_current_derivatives(s->plant, s->start_rhs) == 0;
+    return s->have_start ? 0 : BBW_FMU_ERROR;
+}
+
+int sdirk_advance(sdirk *s, double t, double h, double *x)
+{
+    int r = advance(s, t, h, x);
+    s->have_start = 0;
     return r;
 }

@@ -25,6 +25,9 @@ typedef struct {
     size_t pivot[BBW_MAX_STATES];
     double stages[3][BBW_MAX_STATES];   /* the last converged full step's stages */
     double stages_h;                    /* that step [s]; 0: none yet this run */
+    double start_rhs[BBW_MAX_STATES];   /* f at the sample's start (t_start, its state), when have_start */
+    double start_t;
+    int have_start;
     long jacobian_evaluations;
     long state_events;
 } sdirk;
@@ -34,5 +37,8 @@ void sdirk_init(sdirk *s, bbw_plant *plant, const bbw_problem *problem);
  * crossings update the relations on the way. Returns 0, BBW_FMU_ERROR or BBW_INTEGRATION_FAILED
  * (with failed_step set) when a step still fails after max_splits halvings. */
 int sdirk_advance(sdirk *s, double t, double h, double *x);
+/* Before sdirk_advance from t: f(t, x) at its x, which the FMU computed already (fmu_current_derivatives
+ * after the sample's outputs); the step then need not evaluate it again. */
+int sdirk_start(sdirk *s, double t);
 
 #endif
