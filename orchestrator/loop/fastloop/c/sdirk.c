@@ -2,7 +2,11 @@
  * step for step the algorithm of orchestrator/physics/stiff.py (same tableau, simplified Newton with the
  * same convergence test, Jacobian refreshed only when Newton fails, a failing step halved at most
  * problem->max_splits times: stiff.MAX_SPLITS, as the Newton limits are stiff.TOLERANCE and
- * stiff.MAX_ITERATIONS).
+ * stiff.MAX_ITERATIONS). Where Newton starts is the problem's choice (bbw_predictor; stiff.py's start,
+ * f at the step's start, is taken from the sample's own evaluation when the loop passed it with
+ * sdirk_start), as are a Jacobian refresh after slow steps and one longer try before a halving
+ * (refresh_iterations, retry_iterations; 0: stiff.py's). Newton's answer is the same to its
+ * tolerance from any start.
  *
  * The FMU's relations are frozen in continuous-time mode, whereas the reference model evaluates
  * max() and |.| afresh at every stage; so when an event indicator changes sign over a step, the
