@@ -160,7 +160,8 @@ def assert_same_failure(actuator: str, params, scenario: Scenario, fmu: Path, fa
     fast_values, reference_values = _failure_numbers(fast), _failure_numbers(reference)
     assert len(fast_values) == len(reference_values), (fast, reference)
     for f, r in zip(fast_values, reference_values):
-        assert (math.isnan(f) and math.isnan(r)) or math.isclose(f, r, rel_tol=FAILURE_VALUE_TOLERANCE), (fast, reference)
+        same = (math.isnan(f) and math.isnan(r)) or math.isclose(f, r, rel_tol=FAILURE_VALUE_TOLERANCE)
+        assert same, (fast, reference)
     samples = round(_failure_time(reference) * CONTROL_RATE) - BEFORE_FAILURE
     assert samples > 0, reference
     before = replace(scenario, duration=samples / CONTROL_RATE)

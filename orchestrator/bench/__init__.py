@@ -68,8 +68,8 @@ def table(results: dict) -> str:
                  f"{'Jacobians':>10} {'events':>7} {'us/RHS':>7} {'us/sample':>9}")
     for q in results["profile"]:
         lines.append(f"{q['actuator']:8} {q['design_s']:9.4f} {q['kernel_s']:9.4f} {q['rest_s']:8.4f} "
-                     f"{q['rhs_evaluations']:10d} {q['rhs_evaluations_per_sample']:10.2f} {q['jacobian_evaluations']:10d} "
-                     f"{q['state_events']:7d} {q['kernel_us_per_rhs']:7.3f} {q['kernel_us_per_sample']:9.3f}")
+                     f"{q['rhs_evaluations']:10d} {q['rhs_evaluations_per_sample']:10.2f} "
+                     f"{q['jacobian_evaluations']:10d} {q['state_events']:7d} {q['kernel_us_per_rhs']:7.3f} {q['kernel_us_per_sample']:9.3f}")
     if "goals" in results:
         lines += ["", goals_table(results["goals"])]
     return "\n".join(lines)

@@ -40,5 +40,7 @@ def goals(results: dict) -> list[dict]:
 
 def goals_table(records: list[dict]) -> str:
     """The goals as readable lines."""
-    return "\n".join(f"{'met    ' if g['met'] else 'NOT MET'} {g['goal']}{' (' + g['actuator'] + ')' if g['actuator'] else ''}: "
-                     f"{g['measured']:.3g} ({g['sense']} {g['bound']:g})" for g in records)
+    def line(g: dict) -> str:
+        where = f" ({g['actuator']})" if g["actuator"] else ""
+        return f"{'met    ' if g['met'] else 'NOT MET'} {g['goal']}{where}: {g['measured']:.3g} ({g['sense']} {g['bound']:g})"
+    return "\n".join(line(g) for g in records)
