@@ -38,7 +38,9 @@ the EHB's full-braking stop on snow with ABS (paper_nl) halved 308,000 of its 31
 per sample (measured minutes apart at the same load: 95 s against 25 s). Both are Newton solutions to the
 same tolerance, but a stop under ABS amplifies differences that small: its energy moved by 1.4e-4
 relative, its stopping distance by 1.7e-6, its peak power (a spike) by 13 %. No other loop of the
-kernel retries."""
+kernel retries. The stops keep stiff.py's Newton start (not loop.NEWTON_START's): the motors' last-step
+start moved test_vehicle_abs_stops's compiled EMB stop 3 samples (brake work 5.7e-4) from the Python
+stop, beyond their agreement, since a slip-loop decision turns on differences that small."""
 
 
 def corner_outputs(actuator: str) -> list[str]:
@@ -58,8 +60,8 @@ def _stop_problem(setup: StopSetup, rate: float, fmu) -> kernel.Problem:
     stop = setup.stop
     problem.stop_on = 1
     problem.retry_iterations = RETRY_ITERATIONS
-    problem.refresh_iterations = 0      # the corner's stages take 3 iterations nearly every step: the EMB's
-    #                                     refresh would recompute its Jacobian at 312,504 of 310,525 samples
+    problem.stage_predictor = kernel.START_RHS    # stiff.py's start in the corners (RETRY_ITERATIONS says why)
+    problem.refresh_iterations = 0
     problem.driver_gain = setup.driver_gain
     problem.demand = stop.demand
     problem.rise_time = stop.rise_time
