@@ -1,15 +1,33 @@
-"""Shared fixtures: one rumoca run and one reference run per example, reused by several tests."""
+"""Shared fixtures: the FMUs of `make fmus`, built once; one rumoca run and one reference run per
+example, reused by several tests."""
 
 from __future__ import annotations
 
 import functools
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pytest
+
+from fmu_builds import build_once
+from orchestrator.fmi.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS
+from orchestrator.paths import FMU_DIRECTORY
 
 from orchestrator.library import frontend as modelica
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
+
+
+@pytest.fixture(scope="session")
+def built_fmus() -> dict[str, Path]:
+    """Name -> path of every FMU `make fmus` writes, in fmus/ (what the product itself runs).
+
+    `make test` runs `make fmus` first, so this only checks the build stamps; a bare `pytest` builds
+    what is missing or stale, as `make fmus` would. Once per pytest process (per xdist worker), under
+    the lock of :func:`fmu_builds.build_once`.
+    """
+    return build_once(list(DEFAULT_TARGETS), ACTUATOR_LIBRARY, FMU_DIRECTORY)
 
 
 @functools.cache

@@ -28,7 +28,6 @@ from orchestrator.loop.fastloop import kernel
 from orchestrator.loop.fastloop.loop import control_sequence
 from orchestrator.loop.fmu_loop import ControllerFMU
 from orchestrator.fmi.plant import FMUSlave
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS
 
@@ -46,11 +45,9 @@ CASES = [("EMB", "initial", "step"), ("EMB", "paper_nl", "ramp"), ("EWB", "paper
 
 
 @pytest.fixture(scope="module")
-def fmu_directory(tmp_path_factory):
-    """The FMUs of `make fmus`, built where the other FMU tests build (their stamps are shared)."""
-    directory = tmp_path_factory.getbasetemp() / "fmus"
-    build_fmus(list(ACTUATOR_TARGETS + CONTROLLER_TARGETS), ACTUATOR_LIBRARY, directory)   # not the vehicle corners: unused here
-    return directory
+def fmu_directory(built_fmus):
+    """fmus/, as `make fmus` left it (conftest's built_fmus)."""
+    return built_fmus["EMB"].parent
 
 
 def measurement_sequence(actuator: str, scenario, seed: int, samples: int = SAMPLES) -> np.ndarray:

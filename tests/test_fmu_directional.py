@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from fmu_builds import build_test_library
+from orchestrator.fmi.build import Target
 from orchestrator.fmi.linearize import OperatingPoint, linearize
 from orchestrator.physics.parameters import parameter_set
 
@@ -18,11 +19,9 @@ TEST_LIBRARY = Path(__file__).parent / "models" / "fmu_tests" / "FmuTests"
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory) -> dict[str, Path]:
-    built = build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
-    loop = build_fmus([Target("NonlinearLoop", "FmuTests.NonlinearLoop")], TEST_LIBRARY,
-                      tmp_path_factory.getbasetemp() / "test-fmus")
-    return {**built, **loop}
+def fmus(built_fmus) -> dict[str, Path]:
+    loop = build_test_library([Target("NonlinearLoop", "FmuTests.NonlinearLoop")], TEST_LIBRARY)
+    return {**built_fmus, **loop}
 
 
 def _points(actuator: str) -> tuple[dict[str, float], OperatingPoint, list[str]]:

@@ -16,7 +16,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, CONTROLLER_TARGETS, Target, build_all, build_fmus
+from fmu_builds import build_test_library
+from orchestrator.fmi.build import CONTROLLER_TARGETS, Target, build_all
 
 LIBRARY = Path(__file__).parent / "models" / "fmu_discrete" / "FmuDiscrete"
 TS, STOP = 0.1, 1.0
@@ -24,14 +25,14 @@ A, B, C = np.array([[0.5, 0.1], [0.0, 0.8]]), np.array([1.0, 0.5]), np.array([1.
 
 
 @pytest.fixture(scope="module")
-def sampled(tmp_path_factory) -> Path:
-    fmus = build_fmus([Target("Sampled", "FmuDiscrete.Sampled")], LIBRARY, tmp_path_factory.mktemp("discrete"))
+def sampled() -> Path:
+    fmus = build_test_library([Target("Sampled", "FmuDiscrete.Sampled")], LIBRARY)
     return fmus["Sampled"]
 
 
 @pytest.fixture(scope="module")
-def controllers(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(CONTROLLER_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def controllers(built_fmus) -> dict[str, Path]:
+    return {t.name: built_fmus[t.name] for t in CONTROLLER_TARGETS}
 
 
 def expected(times: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:

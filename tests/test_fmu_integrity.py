@@ -31,7 +31,7 @@ def _damage(path, how: str) -> None:
 
 
 @pytest.fixture
-def fmus(tmp_path):
+def fmus(built_fmus, tmp_path):
     """A copy of fmus/EMB.fmu with its build stamp (as `make fmus` left them)."""
     directory = tmp_path / "fmus"
     (directory / ".build").mkdir(parents=True)

@@ -33,7 +33,6 @@ import numpy as np
 import pytest
 
 from orchestrator.control.plants import EHB_U0, ehb_operating_point, ehb_plant, force_per_angle, motor_plant
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.fmi.linearize import OperatingPoint, linearize
 from orchestrator.physics.parameters import parameter_set
 
@@ -56,8 +55,8 @@ MOTOR_OUTPUTS = ["I_m", "omega_m", "F_cl"]
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def fmus(built_fmus):
+    return built_fmus
 
 
 def relative_differences(fmu: ct.StateSpace, analytic: ct.StateSpace) -> np.ndarray:

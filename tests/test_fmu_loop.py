@@ -33,7 +33,6 @@ from orchestrator.loop import closed_loop, fmu_loop
 from orchestrator.fmi import ssp
 from orchestrator.fmi.controllers import CONTROLLER_FMUS
 from orchestrator.fmi.plant import FMUPlant
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, CONTROLLER_TARGETS, build_fmus
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.physics.scenarios import SCENARIOS, Scenario
 
@@ -50,11 +49,9 @@ SSP_HORIZON = SCENARIOS["step"].duration
 
 
 @pytest.fixture(scope="module")
-def fmu_directory(tmp_path_factory):
-    """The FMUs of `make fmus`, built where the other FMU tests build (their stamps are shared)."""
-    directory = tmp_path_factory.getbasetemp() / "fmus"
-    build_fmus(list(ACTUATOR_TARGETS + CONTROLLER_TARGETS), ACTUATOR_LIBRARY, directory)   # not the vehicle corners: unused here
-    return directory
+def fmu_directory(built_fmus):
+    """fmus/, as `make fmus` left it (conftest's built_fmus)."""
+    return built_fmus["EMB"].parent
 
 
 @pytest.fixture(scope="module")

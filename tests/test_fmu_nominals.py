@@ -19,7 +19,6 @@ from fmpy import simulate_fmu
 
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from modelica_compiler.harness import deviations
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set
 
@@ -31,8 +30,8 @@ TOLERANCE_OF_PEAK = 0.005
 
 
 @pytest.fixture(scope="module")
-def actuator_fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def actuator_fmus(built_fmus) -> dict[str, Path]:
+    return built_fmus
 
 
 def _input_table(actuator: str, stop_time: float) -> np.ndarray:

@@ -21,7 +21,7 @@ from orchestrator.loop import closed_loop
 from orchestrator.loop.closed_loop import ClosedLoopRun
 from orchestrator.physics.parameters import parameter_set
 from orchestrator.fmi.plant import FMUPlant, fmu_path
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
+from orchestrator.fmi.build import ACTUATOR_TARGETS
 from orchestrator.physics.scenarios import SCENARIOS
 from orchestrator.errors import IntegrationError
 
@@ -39,10 +39,9 @@ SIGNALS = {"EMB": ["F_cl", "P_usage", "E_usage", "I_m", "omega_m"],
 
 
 @pytest.fixture(scope="module")
-def plants(tmp_path_factory):
-    """One FMU plant per actuator (reused through fmi2Reset), built where the other FMU tests build."""
-    fmus = build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
-    plants = {actuator: FMUPlant(actuator, fmus[actuator]) for actuator in ACTUATOR_TARGETS_NAMES}
+def plants(built_fmus):
+    """One FMU plant per actuator (reused through fmi2Reset), on the FMUs of `make fmus`."""
+    plants = {actuator: FMUPlant(actuator, built_fmus[actuator]) for actuator in ACTUATOR_TARGETS_NAMES}
     yield plants
     for plant in plants.values():
         plant.close()
@@ -79,10 +78,9 @@ def test_bad_input_names_what_to_do(plants, tmp_path):
         plants["EHB"].set_inputs({"V_in": 1.0})
 
 
-def test_an_fmu_failure_is_a_closed_loop_failure(tmp_path_factory):
+def test_an_fmu_failure_is_a_closed_loop_failure(built_fmus):
     """An error status of fmi2DoStep reaches the master as the IntegrationError it reports as failed."""
-    fmus = build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
-    plant = FMUPlant("EMB", fmus["EMB"])
+    plant = FMUPlant("EMB", built_fmus["EMB"])
     try:
         plant.reset(parameter_set("EMB", "initial"))
         with pytest.raises(IntegrationError, match="EMB.fmu: fmi2DoStep from t = 0 s failed"):

@@ -50,8 +50,8 @@ GLIBC_2.14 (memcpy) at most."""
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(DEFAULT_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def fmus(built_fmus) -> dict[str, Path]:
+    return built_fmus
 
 
 def _members(fmu: Path) -> list[str]:

@@ -10,7 +10,6 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.bench.memory import heap_bytes_in_use, resident_bytes
 from orchestrator.physics.parameters import parameter_set
 
@@ -23,9 +22,9 @@ LARGEST_HEAP_GROWTH = 16 * 1024
 
 
 @pytest.fixture(scope="module")
-def ehb(tmp_path_factory):
+def ehb(built_fmus):
     """An instantiated EHB co-simulation slave (the stiffest actuator) and its value references."""
-    fmu = build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")["EHB"]
+    fmu = built_fmus["EHB"]
     description = read_model_description(str(fmu))
     slave = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)), modelIdentifier="EHB",
                       instanceName="ehb")
@@ -46,7 +45,7 @@ def _run(slave: FMU2Slave, references: dict[str, int], parameters: dict[str, flo
     return slave.getReal([references["P_cyl"], references["F_cl"], references["E_usage"]])
 
 
-def test_reset_applies_new_parameters_like_a_fresh_instance(ehb, tmp_path_factory):
+def test_reset_applies_new_parameters_like_a_fresh_instance(ehb, built_fmus):
     slave, references = ehb
     optimized = parameter_set("EHB", "paper_nl")
     slave.reset()
@@ -54,7 +53,7 @@ def test_reset_applies_new_parameters_like_a_fresh_instance(ehb, tmp_path_factor
     slave.reset()
     second = _run(slave, references, optimized, 300)
     assert second != first, "the parameters set after fmi2Reset must change the run"
-    fmu = tmp_path_factory.getbasetemp() / "fmus" / "EHB.fmu"
+    fmu = built_fmus["EHB"]
     description = read_model_description(str(fmu))
     fresh = FMU2Slave(guid=description.guid, unzipDirectory=extract(str(fmu)), modelIdentifier="EHB",
                       instanceName="fresh")

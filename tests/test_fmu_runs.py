@@ -18,7 +18,8 @@ from fmpy.validation import validate_fmu
 
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, Target, build_fmus
+from fmu_builds import build_test_library
+from orchestrator.fmi.build import Target
 from modelica_compiler.harness import cosimulate, deviations
 from orchestrator.physics.parameters import PARAMETER_SETS, check_values, parameter_set, parameters
 from orchestrator.physics.signals import StepInputs
@@ -41,13 +42,13 @@ nominals (modelica_compiler) moves these figures; re-measure with the tests' own
 
 
 @pytest.fixture(scope="module")
-def actuator_fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def actuator_fmus(built_fmus) -> dict[str, Path]:
+    return built_fmus
 
 
 @pytest.fixture(scope="module")
-def test_fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(TEST_TARGETS), TEST_LIBRARY, tmp_path_factory.getbasetemp() / "test-fmus")
+def test_fmus() -> dict[str, Path]:
+    return build_test_library(list(TEST_TARGETS), TEST_LIBRARY)
 
 
 def _description(fmu: Path) -> ET.Element:

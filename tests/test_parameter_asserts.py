@@ -14,15 +14,14 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 from orchestrator.library import frontend as modelica
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.physics.parameters import BOUND_SLACK, parameter_set, parameters
 
 ACTUATORS = ("EHB", "EMB", "EWB")
 
 
 @pytest.fixture(scope="module")
-def actuator_fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def actuator_fmus(built_fmus) -> dict[str, Path]:
+    return built_fmus
 
 
 def initialize(fmu: Path, values: dict[str, float], capsys) -> tuple[bool, str]:
