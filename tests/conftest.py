@@ -14,6 +14,8 @@ from fmu_builds import build_once
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS
 from orchestrator.paths import FMU_DIRECTORY
 
+pytest_plugins = ["ci_skips"]     # with CI=true a skip is a failure, unless OpenModelica's absence
+
 from orchestrator.library import frontend as modelica
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
