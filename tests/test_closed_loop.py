@@ -60,7 +60,9 @@ def test_energy_metrics_follow_the_recorded_power():
     t, P = f["time [s]"].to_numpy(), f["P_usage [W]"].to_numpy()
     assert math.isclose(m.E_usage_J, np.trapezoid(P, t), rel_tol=TRAPEZOID_AGREEMENT)
     assert m.E_drawn_J >= m.E_usage_J - 1e-9
-    assert m.max_power_W == pytest.approx(np.max(P))
+    # the peak from the motor's terminals (V_in I_m), not the P_usage column metrics.py reads
+    V, I = f["V_in [V]"].to_numpy(), f["I_m [A]"].to_numpy()
+    assert m.max_power_W == pytest.approx(np.max(V * I), rel=1e-12)
 
 
 def test_current_saturation_engages_with_anti_windup():

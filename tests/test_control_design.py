@@ -28,7 +28,12 @@ def _design(actuator, name):
 def test_every_loop_is_internally_stable_and_exact(actuator, name):
     d = _design(actuator, name)
     for loop in d.loops:
-        assert loop.internally_stable, (loop.spec.name, loop.stability)
+        # internal stability from python-control, not from the design's own verdict (design_loop raises
+        # when its verdict fails): the series-feedback realisation keeps every state of controller and
+        # plant, so a cancelled unstable pole or zero stays among its eigenvalues
+        w_n = loop.spec.omega_n
+        closed = ct.feedback(ct.series(loop.controller.to_ss(w_n), loop.plant.to_ss(w_n)), 1)
+        assert np.max(np.linalg.eigvals(closed.A).real) < 0, (loop.spec.name, np.linalg.eigvals(closed.A))
         w = loop.spec.omega_n * np.logspace(-3, 2, 25)
         s = 1j * w
         Gp, Gc = loop.plant(s), loop.controller(s)

@@ -17,8 +17,11 @@ from orchestrator.physics.parameters import parameter_set
 from pins.update import OPTIMIZATION_PINS
 
 ACTUATORS = ("EHB", "EMB", "EWB")
-PIN_TOLERANCE = 0.005
-"""Relative, for every pinned cost and energy ratio (a seeded quick run repeats its digits on one machine)."""
+PIN_TOLERANCE = 1e-9
+"""Relative, for every pinned cost, energy ratio and Table 2 figure. Measured scatter: none; two quick
+runs (workers=2) gave the same 96 figures bit for bit, and matched the previous pins to 1.3e-15
+(JSON's round trip). As for tests/test_pins.py's closed-loop pins, the bound is set well above any
+rounding and far below what a 0.1 % change of the cascade design moves (1e-5 and more, measured there)."""
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +50,7 @@ def test_quick_run_writes_every_table_figure_and_the_report(first_run):
 
 
 def test_quick_optimization_holds_its_pins(first_run):
-    """Regression pins: every search's best cost and the step-energy ratios of Table 2."""
+    """Regression pins: every search's best cost, the step-energy ratios and Table 2's rows."""
     _, summary = first_run
     pins = json.loads(OPTIMIZATION_PINS.read_text())
     costs = {s["problem"]: s["cost"] for s in summary["searches"]}
@@ -55,6 +58,14 @@ def test_quick_optimization_holds_its_pins(first_run):
     for row in summary["ratios"]:
         expected = pins["ratios"][row["actuator"]]
         assert {k: row[k] for k in expected} == pytest.approx(expected, rel=PIN_TOLERANCE), row["actuator"]
+    rows = {(r["actuator"], r["parameter_set"]): r for r in summary["table2"]}
+    assert sorted(rows) == sorted((r["actuator"], r["parameter_set"]) for r in pins["table2"])
+    for expected in pins["table2"]:
+        row = rows[expected["actuator"], expected["parameter_set"]]
+        for name, value in expected.items():
+            if name not in ("actuator", "parameter_set"):
+                assert row[name] == pytest.approx(value, rel=PIN_TOLERANCE, abs=1e-12), (expected["actuator"],
+                                                                                          expected["parameter_set"], name)
 
 
 def test_quick_searches_lower_the_cost_of_the_initial_set(first_run):

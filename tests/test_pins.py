@@ -1,5 +1,5 @@
 """Regression pins (not truths): the closed-loop table of Table 1's nine sets against the values
-committed in tests/pins/closed_loop.csv, and the README's results table against those values.
+committed in tests/pins/closed_loop.csv, and the README's results table against a fresh run and the pins.
 
 A pin holds today's numbers so that a change that moves them shows up here; a change meant to move
 them rewrites the file with `.venv/bin/python tests/pins/update.py` (and says so in its commit).
@@ -9,6 +9,7 @@ which runs the quick optimization anyway.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from pathlib import Path
@@ -16,12 +17,18 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from pins.update import CLOSED_LOOP_COLUMNS, CLOSED_LOOP_PINS, closed_loop_table
+from pins.update import (CLOSED_LOOP_COLUMNS, CLOSED_LOOP_PINS, OPTIMIZATION_PINS, closed_loop_table,
+                         read_closed_loop_pins)
 
-PIN_TOLERANCE = 0.005
-"""Relative: 0.5 % of the committed value (the issue's bound for a regression pin). The runs are
-deterministic on one machine (same FMUs, same kernel: a rerun gives the same digits); the bound is
-there for other compilers and libm versions."""
+PIN_TOLERANCE = 1e-9
+"""Relative. Measured scatter: none; two runs of the table in separate processes gave the same 54
+figures bit for bit, and matched the previous pins (written on another day and printed to 9 digits)
+to 3.5e-9, their rounding (/tmp scripts in the note of issue 29). Ten times a zero scatter is no
+tolerance, so the bound is set by what it must catch and what it may allow: a 0.1 % change of the
+EMB's force-loop bandwidth (2 Hz -> 2.002 Hz) moves the EMB's figures by 1.3e-5 to 1e-3 (measured),
+10^4 times the bound; a last-bit difference of another libm, accumulated over the 2e4 steps of a
+run, stays near 1e-12. The file holds 17 digits, so its rounding (1e-16) is far below the bound."""
+PROVENANCE = re.compile(r"written by \.venv/bin/python tests/pins/update\.py at [0-9a-f]{40}(\+changes)?$")
 README = Path(__file__).parents[1] / "README.md"
 KEYS = ["actuator", "parameter_set", "scenario"]
 METRICS = [c for c in CLOSED_LOOP_COLUMNS if c not in KEYS]
@@ -29,19 +36,32 @@ METRICS = [c for c in CLOSED_LOOP_COLUMNS if c not in KEYS]
 
 @pytest.fixture(scope="module")
 def pinned() -> pd.DataFrame:
-    return pd.read_csv(CLOSED_LOOP_PINS).set_index(KEYS)
+    return read_closed_loop_pins().set_index(KEYS)
 
 
-def test_closed_loop_table_holds_its_pins(pinned):
-    table = closed_loop_table().set_index(KEYS)
-    assert sorted(table.index) == sorted(pinned.index) and len(table) == 18
-    for key, row in table.iterrows():
+@pytest.fixture(scope="module")
+def fresh() -> pd.DataFrame:
+    return closed_loop_table().set_index(KEYS)
+
+
+def test_closed_loop_table_holds_its_pins(pinned, fresh):
+    assert sorted(fresh.index) == sorted(pinned.index) and len(fresh) == 18
+    for key, row in fresh.iterrows():
         for name in METRICS:
             assert row[name] == pytest.approx(pinned.loc[key, name], rel=PIN_TOLERANCE), (key, name)
 
 
-def test_readme_results_table_quotes_the_pinned_energies(pinned):
-    """The README's table of our energies for Table 1's sets, to the digits it prints."""
+def test_pin_files_name_the_commit_and_command_that_wrote_them():
+    first_line = CLOSED_LOOP_PINS.read_text().splitlines()[0]
+    assert PROVENANCE.fullmatch(first_line.removeprefix("# ")), first_line
+    assert PROVENANCE.fullmatch(json.loads(OPTIMIZATION_PINS.read_text())["written_by"])
+
+
+@pytest.mark.parametrize("source", ["fresh", "pinned"])
+def test_readme_results_table_quotes_our_energies(source, request):
+    """The README's table of our energies for Table 1's sets, to the digits it prints: against this
+    run's table and against the pins (so a README edited to match a changed pin file also fails here)."""
+    pinned = request.getfixturevalue(source)
     text = README.read_text()
     header = "| | EHB step | EMB step | EWB step | EHB ramp | EMB ramp | EWB ramp |"
     assert header in text, "the README's results table changed its layout: update this test"

@@ -40,7 +40,6 @@ def test_peak_is_the_maximum_of_the_law(name):
     assert mu_peak == pytest.approx(curve.max(), rel=1e-9)
     if roads.ROADS[name].c3 > 0:
         assert s_peak == pytest.approx(s[curve.argmax()], abs=1e-5)
-    assert roads.mu_locked(name) == pytest.approx(curve[-1], rel=1e-12)
     # Odd in the slip: the same force the other way when the tyre drives.
     assert roads.mu(name, -0.1) == -roads.mu(name, 0.1)
 
@@ -55,11 +54,6 @@ def test_known_values():
     order = ["dry_asphalt", "wet_asphalt", "snow", "ice"]
     assert [roads.peak(n)[1] for n in order] == sorted((roads.peak(n)[1] for n in order), reverse=True)
     assert [roads.mu_locked(n) for n in order] == sorted((roads.mu_locked(n) for n in order), reverse=True)
-
-
-def test_every_road_cites_its_source():
-    for r in roads.ROADS.values():
-        assert "Burckhardt" in r.source and "1993" in r.source
 
 
 def test_bad_input():

@@ -88,11 +88,14 @@ def test_torque_per_force_is_the_corner_reference_brake_torque(actuator):
         brake_torque(actuator, x_act, 1.0, omega, params | vp), rel=1e-12)
 
 
-def test_default_time_limit_covers_a_locked_wheel_stop():
-    """Twice the rise time plus v0 over the smaller of the demand and mu_locked g."""
-    stop = full_braking("dry_asphalt")
-    mu_lock = roads.mu_locked("dry_asphalt")
-    assert time_limit(stop) == pytest.approx(2 * (0.2 + stop.v_start / (mu_lock * G)))
+@pytest.mark.parametrize("road", sorted(roads.ROADS))
+def test_default_time_limit_covers_a_locked_wheel_stop(road):
+    """Longer than the stop of a wheel locked from the first instant (the slowest a stop can be, at
+    mu_locked g after the demand's rise; ideal_stop's closed form, itself checked by integration below),
+    and not absurdly longer."""
+    stop = full_braking(road)
+    locked, _ = ideal_stop(stop.v_start, roads.mu_locked(road) * G, stop.rise_time)
+    assert locked < time_limit(stop) < 4 * locked
     assert time_limit(Stop(time_limit=9.0)) == 9.0
 
 
@@ -204,16 +207,23 @@ def test_slip_loop_is_internally_stable_on_every_road(actuator):
         assert outputs == pytest.approx([5e3] * 2000, rel=1e-9)
 
 
-def test_slip_loop_never_asks_more_than_the_driver():
+def test_slip_loop_passes_the_driver_below_the_target_and_releases_above_it():
+    """Below the target slip ABS must come to rest at the driver's force, exactly; past it, a locking
+    wheel, it must let go. Neither follows from the clamp to
+    [0, F_driver]: a loop resting below the driver, or one slow to dump, fails here."""
     cascade = cascade_design("EMB", parameter_set("EMB"))
-    loop = slip_control.sampled(slip_control.design(cascade, vehicle_values(), "dry_asphalt", 27.0), 20e3)
-    rng = np.random.default_rng(1)
-    for k in range(4000):
-        driver = 15e3 * min(k / 2000, 1.0)
-        force = loop.step(float(rng.uniform(0.0, 0.4)), driver, 27.0 - 26.0 * k / 4000)
-        assert 0.0 <= force <= driver
+    design = slip_control.design(cascade, vehicle_values(), "dry_asphalt", 27.0)
+    target = slip_control.slip_target("dry_asphalt")
+    loop = slip_control.sampled(design, 20e3)
+    drivers = 15e3 * np.minimum(np.arange(4000) / 2000, 1.0)
+    forces = [loop.step(0.5 * target, float(d), 27.0 - 26.0 * k / 4000) for k, d in enumerate(drivers)]
+    assert max(f - d for f, d in zip(forces, drivers)) <= 0.0
+    # the ramp's lag (measured: up to 142.5 N, while the integrator climbs from 0), then rest at the driver
+    assert forces[-1000:] == pytest.approx([15e3] * 1000, abs=1e-6)
+    # 50 ms of a wheel at three times the target slip: measured, below 90 % of the driver after 21 ms
+    released = [loop.step(3 * target, 15e3, 20.0) for _ in range(1000)]
+    assert released[-1] < 0.9 * 15e3
     assert math.isfinite(loop.force)
-
 
 
 def test_slip_error_is_the_slip_error_at_the_target_and_friction_below():

@@ -2,6 +2,10 @@
 
     .venv/bin/python tests/pins/update.py
 
+(about 1 min on 2 idle cores). Each file records the commit and command that wrote it (a commit
+marked "+changes" had uncommitted edits outside tests/pins). The values are written to full
+precision (17 significant digits), since the tests hold them to 1e-9 (see PIN_TOLERANCE there).
+
 Regression pins are not truths: they hold today's numbers so that a change that moves them shows up
 in `make test`. Rewrite them only for a change meant to move them (say which in the commit), after
 checking the new numbers.
@@ -14,6 +18,7 @@ checking the new numbers.
 from __future__ import annotations
 
 import json
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -23,7 +28,15 @@ sys.path.insert(0, str(HERE.parent))
 
 CLOSED_LOOP_PINS = HERE / "closed_loop.csv"
 OPTIMIZATION_PINS = HERE / "optimization_quick.json"
+COMMAND = ".venv/bin/python tests/pins/update.py"
 CLOSED_LOOP_COLUMNS = ["actuator", "parameter_set", "scenario", "E_usage_J", "max_power_W", "settling_time_s"]
+
+
+def read_closed_loop_pins():
+    """The committed closed-loop pins (the first line, a comment, says who wrote them)."""
+    import pandas as pd
+
+    return pd.read_csv(CLOSED_LOOP_PINS, comment="#")
 
 
 def closed_loop_table():
@@ -46,10 +59,25 @@ def optimization_summary(out_dir: Path, workers: int = 2) -> dict:
                                            "settling_time_s", "overshoot_pct")} for r in summary["table2"]]}
 
 
+def written_by() -> str:
+    """The commit of the checkout, "+changes" when files outside tests/pins differ from it, and the command."""
+    def git(*args: str) -> str:
+        return subprocess.run(["git", *args], cwd=HERE, capture_output=True, text=True, check=True).stdout
+    commit = git("rev-parse", "HEAD").strip()
+    changed = [line for line in git("status", "--porcelain", "--untracked-files=no").splitlines()
+               if not line[3:].startswith("tests/pins/")]
+    return f"{COMMAND} at {commit}{'+changes' if changed else ''}"
+
+
 def main() -> None:
-    closed_loop_table().to_csv(CLOSED_LOOP_PINS, index=False, float_format="%.9g")
+    provenance = written_by()
+    table = closed_loop_table()
+    with CLOSED_LOOP_PINS.open("w") as file:
+        file.write(f"# written by {provenance}\n")
+        table.to_csv(file, index=False, float_format="%.17g")
     with tempfile.TemporaryDirectory() as directory:
-        OPTIMIZATION_PINS.write_text(json.dumps(optimization_summary(Path(directory)), indent=1) + "\n")
+        summary = {"written_by": provenance, **optimization_summary(Path(directory))}
+    OPTIMIZATION_PINS.write_text(json.dumps(summary, indent=1) + "\n")
     print(f"wrote {CLOSED_LOOP_PINS} and {OPTIMIZATION_PINS}")
 
 
