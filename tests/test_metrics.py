@@ -45,3 +45,21 @@ def test_scenarios():
     ramp = scenario("ramp")
     assert ramp.reference(0.25) == pytest.approx(2.5e3) and ramp.reference(1.5) == 10e3
     assert ramp.duration == scenario("step").duration == 2.0
+
+
+def test_E_drawn_holds_the_voltage_and_averages_the_current_over_each_sample():
+    # V held over each 0.1 s sample, I continuous: 2 V (1 A + 0 A)/2 + 2 V (0 A + 3 A)/2 = 0.4 J
+    m = metrics(_run([1e4] * 3, [2, 2, 0], [1, 0, 3]))
+    assert m.E_drawn_J == pytest.approx(0.4, rel=1e-12)
+
+
+def test_energies_are_the_final_values_of_the_plant_integral_and_EHB_draws_what_it_uses():
+    run = _run([1e4] * 3, [0, 0, 0], [0, 0, 0], P=[0.0, 10.0, 20.0], E=[0.0, 1.0, 3.0])
+    assert metrics(run).E_usage_J == 3.0
+    ehb = ClosedLoopRun("EHB", run.scenario, run.frame)
+    assert metrics(ehb).E_drawn_J == 3.0         # valve losses are never negative: E_drawn is E_usage
+
+
+def test_settling_band_edge_is_inside_and_always_inside_settles_at_zero():
+    assert metrics(_run([0, 9.8e3, 1e4], [0] * 3, [0] * 3)).settling_time_s == pytest.approx(0.1)
+    assert metrics(_run([1e4] * 3, [0] * 3, [0] * 3)).settling_time_s == 0.0

@@ -28,7 +28,7 @@ tolerance, so the bound is set by what it must catch and what it may allow: a 0.
 EMB's force-loop bandwidth (2 Hz -> 2.002 Hz) moves the EMB's figures by 1.3e-5 to 1e-3 (measured),
 10^4 times the bound; a last-bit difference of another libm, accumulated over the 2e4 steps of a
 run, stays near 1e-12. The file holds 17 digits, so its rounding (1e-16) is far below the bound."""
-PROVENANCE = re.compile(r"written by \.venv/bin/python tests/pins/update\.py at [0-9a-f]{40}(\+changes)?$")
+PROVENANCE = re.compile(r"\.venv/bin/python tests/pins/update\.py at [0-9a-f]{40}(\+changes)?$")
 README = Path(__file__).parents[1] / "README.md"
 KEYS = ["actuator", "parameter_set", "scenario"]
 METRICS = [c for c in CLOSED_LOOP_COLUMNS if c not in KEYS]
@@ -53,7 +53,7 @@ def test_closed_loop_table_holds_its_pins(pinned, fresh):
 
 def test_pin_files_name_the_commit_and_command_that_wrote_them():
     first_line = CLOSED_LOOP_PINS.read_text().splitlines()[0]
-    assert PROVENANCE.fullmatch(first_line.removeprefix("# ")), first_line
+    assert PROVENANCE.fullmatch(first_line.removeprefix("# written by ")), first_line
     assert PROVENANCE.fullmatch(json.loads(OPTIMIZATION_PINS.read_text())["written_by"])
 
 
