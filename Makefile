@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle clean distclean venv system-packages test-packages
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle mutation clean distclean venv system-packages test-packages
 
 all: fmus
 
@@ -87,6 +87,11 @@ bench: fmus
 SOAK ?= 10000
 soak: fmus
 	$(PY) -m orchestrator.bench --soak $(SOAK) --soak-only --json results/soak.json
+
+# Mutation testing (mutmut) of the modules that compute the paper's numbers, the score per module, into
+# build/mutation/report.md; outside `make test`. MODULES=metrics,pareto,... for some (tools/mutation.py).
+mutation: fmus
+	$(PY) tools/mutation.py --workers $(WORKERS) $(if $(MODULES),--modules $(MODULES))
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build

@@ -77,6 +77,15 @@ def test_python_api_gives_a_result_a_clear_error_or_a_closed_loop_failure(case, 
     assert time.monotonic() - started < TIME_LIMIT
 
 
+def test_the_examples_gave_results_and_clear_errors():
+    """The property above passes on any mix of outcomes, even none but errors: the examples
+    (derandomized, so always the same 80) must have reached both a result and a clear error, or the
+    test would hold nothing about either branch."""
+    if not any(key.startswith("api: ") for key in OUTCOMES):
+        pytest.skip("runs after test_python_api_gives_a_result_a_clear_error_or_a_closed_loop_failure")
+    assert OUTCOMES["api: result"] >= 10 and OUTCOMES["api: clear error"] >= 5, dict(OUTCOMES)
+
+
 # Six examples: each is a fresh interpreter (about 3 s); the command line only wraps the API above,
 # whose 80 examples explore the values, so these check the exit codes and messages of the wrapping.
 @settings(max_examples=6, deadline=None, derandomize=True, database=None,

@@ -110,11 +110,17 @@ def test_below_the_cut_off_speed_the_slip_loop_asks_a_fixed_force(corner_fmus, a
     assert np.all(F_ref[held] < F_driver[held])                   # engaged: less than the driver asks
 
 
-def test_without_abs_the_same_stop_locks(corner_fmus):
-    """The check above can fail: with the slip loop off, the wet-asphalt stop locks the EMB's wheel."""
+def test_without_abs_the_same_stop_locks_and_is_longer(corner_fmus):
+    """The check above can fail: with the slip loop off, the wet-asphalt stop locks the EMB's wheel.
+    And the README's verdict, on the same stop: with ABS the EMB stops shorter than locked (the full
+    `make vehicle` table: 57.9 m against 66.1 m, 12 % shorter; held here as at least 5 %)."""
     from orchestrator.loop.fast_stop import run_stop
-    m = run_stop("EMB", parameter_set("EMB", "paper_nl"), full_braking("wet_asphalt")).metrics
+    p = parameter_set("EMB", "paper_nl")
+    m = run_stop("EMB", p, full_braking("wet_asphalt")).metrics
     assert m.stopped and m.locked_time > 0.5, m
+    with_abs = run_stop("EMB", p, full_braking("wet_asphalt", slip_control=True)).metrics
+    assert with_abs.stopped and with_abs.locked_time == 0.0, with_abs
+    assert with_abs.stopping_distance < 0.95 * m.stopping_distance, (with_abs.stopping_distance, m.stopping_distance)
 
 
 def test_compiled_stop_matches_the_python_stop(corner_fmus):

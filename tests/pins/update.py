@@ -2,9 +2,11 @@
 
     .venv/bin/python tests/pins/update.py
 
-(about 1 min on 2 idle cores). Each file records the commit and command that wrote it (a commit
-marked "+changes" had uncommitted edits outside tests/pins). The values are written to full
-precision (17 significant digits), since the tests hold them to 1e-9 (see PIN_TOLERANCE there).
+(4-5 min measured on the shared 2-core machine, most of it the quick optimization). Each file
+records the commit and command that wrote it (a commit marked "+changes" had uncommitted edits
+outside tests/pins). The values are written to full precision (17 significant digits), since the
+tests hold them to 1e-9 (see PIN_TOLERANCE there). A late change of a physical default (parameters.py)
+moves them: rerun this, then check the README's results table (tests/test_pins.py says which cell).
 
 Regression pins are not truths: they hold today's numbers so that a change that moves them shows up
 in `make test`. Rewrite them only for a change meant to move them (say which in the commit), after
