@@ -258,3 +258,23 @@ def test_valve_hold_duty_balances_the_orifice_flows(parameter_set_name):
     assert hold.duty(-1e5) == 0.0 and hold.duty(2 * p["P_in"]) == 1.0
     valves.x = hold.state(3.39e6)
     assert valves.step(0.0)[0] == pytest.approx(hold.duty(3.39e6), rel=1e-9)
+
+
+def test_stop_metrics_edges_with_known_answers():
+    """The edges mutation testing found unheld (tools/mutation.py): a stop ending at the second sample,
+    a slip exactly at the lock threshold, the status of a stop still running, and the bad frames."""
+    from orchestrator.loop.stop_metrics import LOCK_SLIP, column
+    t = np.array([0.0, 0.1])
+    m = stop_metrics(_frame(t, np.array([1.0, 0.0]), np.array([0.0, 0.05]), np.full(2, LOCK_SLIP),
+                            np.zeros(2), np.zeros(2)))
+    assert m.stopped and m.stopping_time == pytest.approx(0.09, rel=1e-12)   # v crosses 0.1 m/s at 0.09 s
+    assert m.locked_time == pytest.approx(0.1, rel=1e-12)    # slip = LOCK_SLIP is locked, the sample held 0.1 s
+    running = stop_metrics(_frame(np.array([0.0, 1.0, 2.0]), np.array([25.0, 23.0, 21.0]), np.zeros(3),
+                                  np.zeros(3), np.zeros(3), np.zeros(3)))
+    assert running.stopped is False and running.status == "not stopped within 2 s (v = 21 m/s at the limit)"
+    with pytest.raises(ValueError, match="at least two samples"):
+        stop_metrics(_frame(t[:1], np.array([1.0]), np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1)))
+    with pytest.raises(ValueError, match=r"starts below 0.1 m/s: nothing to stop"):
+        stop_metrics(_frame(t, np.array([0.05, 0.0]), np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2)))
+    with pytest.raises(KeyError, match=r"no column 'omega'; columns: \['time \[s\]'"):
+        column(_frame(t, np.array([1.0, 0.0]), np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2)), "omega")

@@ -57,13 +57,14 @@ def scratch_copy(name: str, source: str, tests: list[str]) -> Path:
                             ignore=shutil.ignore_patterns("__pycache__", "mutants"))
         elif origin.exists():
             shutil.copy2(origin, directory / item)
-    also_copy = "".join(f"\n    {item}" for item in COPIED)
+    def listing(items) -> str:          # setup.cfg's lists: one item a line (mutmut passes each as one argument)
+        return "".join(f"\n    {item}" for item in items)
     (directory / "setup.cfg").write_text(
         "[mutmut]\n"
         f"source_paths = {source}\n"
-        f"also_copy ={also_copy}\n"
-        f"pytest_add_cli_args_test_selection = {' '.join(tests)}\n"
-        "pytest_add_cli_args = -p no:cacheprovider -p no:xdist -q\n")
+        f"also_copy ={listing(COPIED)}\n"
+        f"pytest_add_cli_args_test_selection ={listing(tests)}\n"
+        f"pytest_add_cli_args ={listing(['-p', 'no:cacheprovider', '-p', 'no:xdist'])}\n")
     return directory
 
 
