@@ -84,21 +84,24 @@ def run_module(name: str, workers: int) -> dict:
     source, tests = MODULES[name]
     directory = scratch_copy(name, source, tests)
     started = time.monotonic()
-    subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(workers)], cwd=directory,
-                   stdout=subprocess.DEVNULL, check=False)
+    run = subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(workers)], cwd=directory,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
     verdicts = statuses(directory)
     killed = sum(v in ("killed", "timeout") for v in verdicts.values())
     total = sum(v not in ("skipped", "not checked") for v in verdicts.values())
+    failed = run.returncode != 0 or total == 0
     return {"module": name, "file": source, "tests": tests, "mutants": total, "killed": killed,
-            "score": killed / total if total else None, "minutes": (time.monotonic() - started) / 60,
-            "survivors": sorted(n for n, v in verdicts.items() if v not in ("killed", "timeout", "skipped"))}
+            "score": None if failed else killed / total, "minutes": (time.monotonic() - started) / 60,
+            "failed": run.stderr.strip().splitlines()[-1] if failed and run.stderr.strip() else failed,
+            "survivors": sorted(n for n, v in verdicts.items() if v not in ("killed", "timeout", "skipped",
+                                                                            "not checked"))}
 
 
 def report(results: list[dict]) -> str:
     lines = ["# Mutation scores (mutmut; `make mutation`)", "",
              "| module | file | mutants | killed | score | minutes |", "|---|---|---|---|---|---|"]
     for r in results:
-        score = "n/a" if r["score"] is None else f"{100 * r['score']:.1f} %"
+        score = f"run failed: {r['failed']}" if r["score"] is None else f"{100 * r['score']:.1f} %"
         lines.append(f"| {r['module']} | {r['file']} | {r['mutants']} | {r['killed']} | {score} | {r['minutes']:.1f} |")
     for r in results:
         if r["survivors"]:
@@ -123,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in names:
         result = run_module(name, args.workers)
         results.append(result)
-        score = "n/a" if result["score"] is None else f"{100 * result['score']:.1f} %"
+        score = f"run failed: {result['failed']}" if result["score"] is None else f"{100 * result['score']:.1f} %"
         print(f"{name}: {result['killed']}/{result['mutants']} killed ({score}) in {result['minutes']:.1f} min",
               flush=True)
         WORK.mkdir(parents=True, exist_ok=True)
