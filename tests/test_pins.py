@@ -83,3 +83,16 @@ def test_readme_results_table_quotes_our_energies(source, request):
                 f"README {cells[0]} {actuator} {scenario}: {printed} J, pinned {value:.6g} J"
             quoted += 1
     assert quoted == 18
+
+
+def test_readme_quick_optimization_ratios_are_the_pinned_ones():
+    """The README's quick-budget sentence ("cuts the step energy to 51.6 % (EHB), ...") against the
+    pinned ours_nl_over_initial ratios, which test_optimize_pipeline.py holds to a fresh quick run."""
+    text = " ".join(README.read_text().split())
+    found = re.search(r"the nonlinear search cuts the step energy to ([\d.]+) % \(EHB\), ([\d.]+) % \(EMB\) "
+                      r"and ([\d.]+) % \(EWB\)", text)
+    assert found, "the README's quick-budget sentence changed: update this test"
+    ratios = json.loads(OPTIMIZATION_PINS.read_text())["ratios"]
+    for actuator, printed in zip(("EHB", "EMB", "EWB"), found.groups()):
+        decimals = len(printed.split(".")[1]) if "." in printed else 0
+        assert float(printed) == round(100 * ratios[actuator]["ours_nl_over_initial"], decimals), actuator
