@@ -12,13 +12,12 @@ import pytest
 
 from fmu_builds import build_once
 from orchestrator.fmi.build import ACTUATOR_LIBRARY, DEFAULT_TARGETS
-from orchestrator.paths import FMU_DIRECTORY
-
-pytest_plugins = ["ci_skips"]     # with CI=true a skip is a failure, unless OpenModelica's absence
-
 from orchestrator.library import frontend as modelica
+from orchestrator.paths import FMU_DIRECTORY
 from orchestrator.physics import reference
 from orchestrator.physics.examples import EXAMPLES
+
+pytest_plugins = ["ci_skips"]     # with CI=true a skip is a failure, unless it is OpenModelica's absence
 
 
 @pytest.fixture(scope="session")
