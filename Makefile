@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce records ssp closed-loops guide docs clean distclean venv system-packages test-packages compliance
+.PHONY: all test imports fmus optimize figures bench soak diagrams vehicle reproduce records ssp closed-loops guide docs clean distclean venv system-packages test-packages compliance mutation
 
 all: fmus
 
@@ -138,6 +138,11 @@ compliance: $(STAMP)
 # examples run while it builds (tools/docs_site.py), on the FMUs.
 docs: fmus
 	$(VENV)/bin/mkdocs build --strict --site-dir build/site
+
+# Mutation testing (mutmut) of the modules that compute the paper's numbers, the score per module, into
+# build/mutation/report.md; outside `make test`. MODULES=metrics,pareto,... for some (tools/mutation.py).
+mutation: fmus
+	$(PY) tools/mutation.py --workers $(WORKERS) $(if $(MODULES),--modules $(MODULES))
 
 clean:
 	rm -rf fmus/*.fmu fmus/.build build
