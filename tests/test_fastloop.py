@@ -24,7 +24,6 @@ from orchestrator.control import cascade
 from orchestrator.control.discrete import CONTROL_RATE
 from orchestrator.loop.fastloop import build, kernel
 from orchestrator.loop.fastloop import loop as fastloop_loop
-from orchestrator.fmi.build import ACTUATOR_LIBRARY, ACTUATOR_TARGETS, build_fmus
 from orchestrator.loop.metrics import metrics
 from orchestrator.studies.optimization.parallel import worker_pool
 from orchestrator.studies.optimize import search_space
@@ -62,8 +61,8 @@ one sample (50 us) where the force crosses the band's edge."""
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory) -> dict[str, Path]:
-    return build_fmus(list(ACTUATOR_TARGETS), ACTUATOR_LIBRARY, tmp_path_factory.getbasetemp() / "fmus")
+def fmus(built_fmus) -> dict[str, Path]:
+    return built_fmus
 
 
 def reference_run(actuator: str, params, scenario: Scenario):
