@@ -7,8 +7,10 @@ and the when sample(...) equations as discrete updates (discrete.py).
 """
 from __future__ import annotations
 
-import multiprocessing
+import pickle
 import re
+import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,6 +26,9 @@ from modelica_compiler.calls import FlatCalls
 from modelica_compiler.functions import FunctionTable
 from modelica_compiler.shield import shield_library
 from modelica_compiler.translate import Matrix, RelationTable, Translator, as_number, element_name
+
+RUMOCA_CHILD = Path(__file__).with_name("rumoca_child.py")
+"""The script ``_load_isolated`` runs rumoca in."""
 
 VALUE_TYPES = ("Real", "Integer", "Boolean")
 
@@ -134,37 +139,23 @@ def load_flat_model(model_file: Path, class_name: str, library_root: Path,
 
 
 def _load_isolated(roots: list[Path], file: Path, class_name: str) -> tuple[dict[str, Any], dict[str, Any]]:
-    """rumoca's flat and DAE forms of the class, computed in a forked child process: rumoca 0.10.2
-    crashes the whole process on some models (a segmentation fault on a class extends of a
-    replaceable class, ModelicaCompliance's Redeclare.ClassExtends.ClassExtends), which becomes a
-    refusal naming the front end. RumocaError is raised again here with rumoca's message."""
-    context = multiprocessing.get_context("fork")
-    receiver, sender = context.Pipe(duplex=False)
-
-    def load() -> None:
-        try:
-            model = rumoca.Session(roots=[str(r) for r in roots]).load(str(file), model=class_name)
-            sender.send(("ok", model.to_dict("flat"), model.to_dict("dae")))
-        except rumoca.RumocaError as error:
-            sender.send(("error", str(error), None))
-        except Exception as error:  # noqa: BLE001 (handed to the parent, whose own_fault reports it)
-            sender.send(("exception", f"{type(error).__name__}: {error}", None))
-
-    child = context.Process(target=load, daemon=True)
-    child.start()
-    sender.close()
+    """rumoca's flat and DAE forms of the class, computed in a child process (``rumoca_child.py``, a
+    fresh interpreter; its docstring says why not a fork): rumoca 0.10.2 crashes the whole process on
+    some models (a segmentation fault on a class extends of a replaceable class, ModelicaCompliance's
+    Redeclare.ClassExtends.ClassExtends), which becomes a refusal naming the front end. RumocaError is
+    raised again here with rumoca's message."""
+    request = pickle.dumps(([str(r) for r in roots], str(file), class_name))
+    child = subprocess.run([sys.executable, str(RUMOCA_CHILD)], input=request, capture_output=True, check=False)
     try:
-        outcome, first, second = receiver.recv()
-    except EOFError:
-        child.join()
+        outcome, first, second = pickle.loads(child.stdout)
+    except (pickle.UnpicklingError, EOFError, ValueError):
+        last = child.stderr.decode(errors="replace").strip().splitlines()[-1:] or [""]
         refused = BuildError(class_name, f"rumoca 0.10.2, the front end, crashed on this model (exit "
-                             f"{child.exitcode}) instead of refusing or flattening it",
+                             f"{child.returncode}) instead of refusing or flattening it"
+                             + (f": {last[0]}" if last[0] else ""),
                              "build with COMPILER=omc, or simplify the class's redeclarations and class extends")
         refused.front_end = True
         raise refused from None
-    finally:
-        receiver.close()
-    child.join()
     if outcome == "error":
         raise rumoca.RumocaError(first)
     if outcome == "exception":

@@ -82,3 +82,27 @@ def test_the_command_line_refuses_bad_usage_before_any_work(tmp_path):
     bad_platform = cli(str(LIBRARY), "FmuTests.Saturation", "--platforms", "amiga", "--output", str(tmp_path))
     assert bad_platform.returncode == 2 and "amiga" in bad_platform.stderr
     assert not list(tmp_path.glob("*.fmu"))
+
+
+HANGS_AFTER_RUMOCA = '''
+import pathlib, sys
+import rumoca
+from modelica_compiler import frontend
+lib = pathlib.Path(sys.argv[1]) / "Lib"
+lib.mkdir()
+(lib / "package.mo").write_text("package Lib\\nend Lib;\\n")
+(lib / "package.order").write_text("M\\n")
+(lib / "M.mo").write_text("within Lib;\\nmodel M\\n  Real x(start=1, fixed=true);\\nequation\\n  der(x) = -x;\\nend M;\\n")
+rumoca.Session(roots=[str(lib)]).load(str(lib / "M.mo"), model="Lib.M")
+print(type(frontend.load_flat_model(lib / "package.mo", "Lib.M", lib.parent)).__name__)
+'''
+
+
+def test_a_build_in_a_process_that_used_rumoca_itself_finishes(tmp_path):
+    """The front end's child must not be a fork: after the process's own rumoca call, a forked child
+    waited forever in rumoca's native thread pool (measured: the suite hung there; this script timed
+    out with the fork). A script with no ``__main__`` guard, as a user writes one, must work too."""
+    done = subprocess.run([sys.executable, "-c", HANGS_AFTER_RUMOCA, str(tmp_path)], capture_output=True, text=True,
+                          timeout=60, cwd=REPOSITORY)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "FlatModel"
