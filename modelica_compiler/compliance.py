@@ -147,7 +147,15 @@ def run_case(package: Path, case_name: str, should_pass: bool, work_dir: Path) -
     if fmu is not None:
         verdict.ran, verdict.why, verdict.assert_failed = _simulate(fmu)
     verdict.seconds = round(time.monotonic() - started, 2)
+    verdict.why = portable_why(verdict.why, package)
     return verdict.decide()
+
+
+def portable_why(why: str, package: Path) -> str:
+    """``why`` without this machine's paths: the suite's files relative to its parent directory, the
+    build's temporary copy of the library as ``<copy>``, so that verdict tables can be committed."""
+    why = why.replace(f"{package.resolve().parent}/", "").replace(f"{package.parent}/", "")
+    return re.sub(r"(?:/[^\s/|']+)*/bbw-shield-[^/\s]+/", "<copy>/", why)
 
 
 def _first_lines(message: str, most: int = 3) -> str:

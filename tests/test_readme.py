@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from orchestrator.fmi.build import DEFAULT_TARGETS
+from orchestrator.fmi.build import MAKE_FMUS_TARGETS
 from orchestrator.physics.paper import PAPER_ENERGY_J
 
 README = (Path(__file__).resolve().parent.parent / "README.md").read_text()
@@ -21,7 +21,7 @@ def bullet(start: str) -> str:
 
 def test_the_fmu_list_is_make_fmus_targets():
     listed = set(re.findall(r"`(\w+)\.fmu`", bullet("`fmus/`")))
-    assert listed == {target.name for target in DEFAULT_TARGETS}
+    assert listed == {target.name for target in MAKE_FMUS_TARGETS}
 
 
 def test_the_papers_nonlinear_reductions_are_table_2s():

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from orchestrator.fmi.build import DEFAULT_TARGETS, PRODUCER
+from orchestrator.fmi.build import MAKE_FMUS_TARGETS, PRODUCER
 from orchestrator.paths import FMU_DIRECTORY
 
 REPOSITORY = Path(__file__).resolve().parent.parent
@@ -56,7 +56,7 @@ def test_citation_cites_this_version():
     assert (citation_field("version"), citation_field("date-released")) == (VERSION, newest_changelog_entry()[1])
 
 
-@pytest.mark.parametrize("target", DEFAULT_TARGETS, ids=lambda t: t.name)
+@pytest.mark.parametrize("target", MAKE_FMUS_TARGETS, ids=lambda t: t.name)
 def test_every_built_fmu_carries_the_version(target):
     # make test builds the FMUs first (the Makefile's test target depends on fmus).
     fmu = FMU_DIRECTORY / f"{target.name}.fmu"

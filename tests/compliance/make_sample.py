@@ -7,8 +7,8 @@ uses (closure.py: its own file, the packages around it, Icons, Util, ...), goes 
 tests/compliance/ModelicaCompliance; the suite's LICENSE (Modelica License 2) goes with them.
 The verdicts the sample must hold are written by running it:
 
-    python -m modelica_compiler.compliance tests/compliance/ModelicaCompliance --output /tmp/sample
-    cp /tmp/sample/compliance.csv tests/compliance/expected.csv; cp /tmp/sample/compliance.md tests/compliance/expected.md
+    python -m modelica_compiler.compliance tests/compliance/ModelicaCompliance --output build/compliance-sample
+    cp build/compliance-sample/compliance.csv tests/compliance/expected.csv; cp build/compliance-sample/compliance.md tests/compliance/expected.md
 """
 from __future__ import annotations
 
