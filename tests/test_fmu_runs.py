@@ -43,7 +43,8 @@ nominals (modelica_compiler) moves these figures; re-measure with the tests' own
 
 @pytest.fixture(scope="module")
 def actuator_fmus(built_fmus) -> dict[str, Path]:
-    return built_fmus
+    """The three actuators' FMUs of the session's build (not its controllers, corners and others)."""
+    return {name: built_fmus[name] for name in ("EHB", "EMB", "EWB")}
 
 
 @pytest.fixture(scope="module")

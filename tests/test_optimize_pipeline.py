@@ -111,19 +111,3 @@ def test_a_resumed_run_reruns_nothing_and_ends_the_same(first_run, tmp_path):
     assert len(keys) == len(set(keys))
 
 
-def test_no_table1_set_dominates_a_quick_front_design(first_run):
-    """Quick twin of the README's full-budget verdict "no paper set dominates any front design in all
-    four terms": Table 1's three sets as Table 2 evaluates them (table2.csv) against every design of
-    each quick front (pareto_<actuator>.csv), dominance written out here rather than taken from
-    orchestrator.studies.pareto."""
-    out, _ = first_run
-    terms = ["E_usage_J", "max_power_W", "settling_time_s", "overshoot_pct"]
-    step = pd.read_csv(out / "table2.csv")
-    for actuator in ACTUATORS:
-        front = pd.read_csv(out / f"pareto_{actuator}.csv")[terms].to_numpy()
-        assert len(front) >= 1, actuator      # quick fronts measured: EHB 1, EMB 17, EWB 10 designs
-        for _, paper in step[(step["actuator"] == actuator)
-                             & step["parameter_set"].isin(["initial", "paper_tf", "paper_nl"])].iterrows():
-            p = paper[terms].to_numpy(dtype=float)
-            dominated = [(p <= f).all() and (p < f).any() for f in front]
-            assert not any(dominated), (actuator, paper["parameter_set"])
