@@ -81,9 +81,7 @@ def _problem(library: Library, cls: ClassText, tokens: list[mparse.Token], i: in
         while tokens[j].text in _COMPONENT_PREFIXES:
             j += 1
         name, _ = _dotted(tokens, j)
-        inner_class = library.lookup(name.split(".")[0], cls.name)
-        for part in name.split(".")[1:]:
-            inner_class = library.load(f"{inner_class.name}.{part}") if inner_class is not None else None
+        inner_class = _resolve(library, name, cls.name)
         if inner_class is not None and any(t.text == "outer" for t in
                                            mparse.tokenize(inner_class.text, inner_class.start, inner_class.end)):
             return (f"an inner component of class {inner_class.name}, which has outer elements itself "
@@ -104,18 +102,12 @@ def _short_class_problem(library: Library, cls: ClassText, tokens: list[mparse.T
     for part in base_name.split(".")[1:]:
         base = library.load(f"{base.name}.{part}") or base
     declared = {t.text for t in mparse.tokenize(base.text, base.start, base.end) if t.kind == "ident"}
-    depth, k = 0, end
-    while k < len(tokens):
-        depth += tokens[k].text == "("
-        depth -= tokens[k].text == ")"
-        if depth == 0:
-            break
+    for k, _ in _inside_parentheses(tokens, end):
         if tokens[k].text == "=" and tokens[k + 1].kind == "ident":
             value = tokens[k + 1].text
             if value in declared and value != base_name.split(".")[-1]:
                 return (f"a short class definition whose modifier reads '{value}', which {base.name} also "
                         "declares (MLS 4.5.1: it is looked up where the short class is defined)")
-        k += 1
     return None
 
 
@@ -124,22 +116,34 @@ def _extends_problem(library: Library, cls: ClassText, tokens: list[mparse.Token
     base_name, end = _dotted(tokens, j)
     if tokens[end].text != "(":
         return None
-    base = library.lookup(base_name.split(".")[0], cls.name)
-    for part in base_name.split(".")[1:]:
-        base = library.load(f"{base.name}.{part}") if base is not None else None
+    base = _resolve(library, base_name, cls.name)
     if base is None:
         return None
-    depth, k = 0, end
-    while k < len(tokens):
-        depth += tokens[k].text == "("
-        depth -= tokens[k].text == ")"
-        if depth == 0:
-            break
+    for k, depth in _inside_parentheses(tokens, end):
         if depth == 1 and tokens[k].kind == "ident" and tokens[k - 1].text in ("(", ",") \
                 and tokens[k + 1].text == "(" and library.load(f"{base.name}.{tokens[k].text}") is not None:
             return f"a modification of the class {tokens[k].text} in an extends clause (MLS 7.2)"
-        k += 1
     return None
+
+
+def _resolve(library: Library, name: str, scope: str) -> ClassText | None:
+    """The class a dotted name denotes, looked up from ``scope``; None where any part is not found."""
+    found = library.lookup(name.split(".")[0], scope)
+    for part in name.split(".")[1:]:
+        found = library.load(f"{found.name}.{part}") if found is not None else None
+    return found
+
+
+def _inside_parentheses(tokens: list[mparse.Token], start: int):
+    """(index, depth) of the tokens from the '(' at ``start`` up to, not including, its matching ')';
+    the '(' at ``start`` itself has depth 1. Nothing when ``start`` is not a '('."""
+    depth = 0
+    for k in range(start, len(tokens)):
+        depth += tokens[k].text == "("
+        depth -= tokens[k].text == ")"
+        if depth == 0:
+            return
+        yield k, depth
 
 
 def _dotted(tokens: list[mparse.Token], j: int) -> tuple[str, int]:
